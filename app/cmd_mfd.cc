@@ -18,7 +18,7 @@
 #include <sstream>
 
 #include "app/command.h"
-#include "core/data_path.h"
+#include "app/stages.h"
 #include "core/error.h"
 #include "core/report.h"
 #include "heli_model/model_factory.h"
@@ -28,150 +28,6 @@
 
 namespace heliadapt::app {
 namespace {
-
-// The `model:` section as a file and options (as model::MakePlantFromConfig reads it), so that
-// the uncertainty-box corners can add their own perturbations.
-struct ModelSpec {
-  std::filesystem::path file;
-  model::PlantOptions options;
-};
-
-ModelSpec ReadModelSpec(const ConfigNode& node) {
-  ModelSpec spec;
-  std::string name;
-  if (node.IsScalar()) {
-    name = node.As<std::string>();
-  } else {
-    name = node.Get<std::string>("params");
-    if (auto perturb = node.OptionalChild("perturb")) spec.options.perturbations = model::ReadPerturbations(*perturb);
-    spec.options.servos = node.Get<bool>("servos", false);
-  }
-  spec.file = ResolveModelFile(name, node.directory());
-  if (spec.file.empty()) throw node.Error(node.IsScalar() ? "" : "params", "no parameter file '" + name + "'");
-  return spec;
-}
-
-struct Sections {
-  std::optional<ConfigNode> trim;
-  std::optional<ConfigNode> operating_point;
-  linearize::LinearizeOptions linearize_options;
-  int trim_point = 0;
-};
-
-struct OperatingModel {
-  bool ok = false;
-  std::string failure;  ///< "trim_not_converged" or the linearize termination
-  std::string message;
-  nlohmann::json trim_report;
-  linearize::LinearizeResult linear;
-  Eigen::VectorXd x0, u0;
-};
-
-// Trim (or take the operating point) and linearize `plant` with the configured sections.
-OperatingModel LinearModelAt(const model::Plant& plant, const Sections& sections, const ConfigNode& config) {
-  OperatingModel result;
-  if (sections.trim) {
-    const trim::TrimSetup setup = trim::ReadTrimSetup(*sections.trim, plant);
-    if (sections.trim_point < 0 || sections.trim_point >= static_cast<int>(setup.points.size())) {
-      std::string problem = "no trim point ";
-      problem += std::to_string(sections.trim_point);
-      throw config.Error("linearize", problem);
-    }
-    const auto trims = trim::SolveTrimSetup(plant, setup);
-    result.trim_report = trim::TrimReportJson(setup, trims, plant);
-    const trim::TrimResult& trim = trims[sections.trim_point];
-    if (!trim.ok) {
-      result.failure = "trim_not_converged";
-      result.message = trim.message;
-      return result;
-    }
-    result.x0 = trim.x0;
-    result.u0 = trim.u0;
-  } else {
-    std::tie(result.x0, result.u0) = linearize::ReadOperatingPoint(*sections.operating_point, plant);
-  }
-  try {
-    result.linear = linearize::Linearize(plant, result.x0, result.u0, sections.linearize_options);
-  } catch (const InputError& error) {
-    throw config.Error("linearize", error.problem());
-  }
-  if (!result.linear.summary.ok()) {
-    result.failure = result.linear.summary.termination;
-    result.message = result.linear.summary.message;
-    return result;
-  }
-  result.ok = true;
-  return result;
-}
-
-// One row of T as read from the configuration: z_name = sum weight * output.
-struct PostcompensatorRow {
-  std::string name;
-  std::vector<std::pair<std::string, double>> terms;
-  ConfigNode node;  ///< for error messages once the output names are known
-};
-
-std::vector<PostcompensatorRow> ReadPostcompensatorRows(const ConfigNode& node) {
-  std::vector<PostcompensatorRow> rows;
-  for (const ConfigNode& row : node.Elements()) {
-    if (row.IsScalar()) {
-      const std::string output = row.As<std::string>();
-      rows.push_back({output, {{output, 1.0}}, row});
-    } else {
-      PostcompensatorRow entry{row.Get<std::string>("name"), {}, row.Child("terms")};
-      for (const auto& key : entry.node.Keys()) entry.terms.emplace_back(key, entry.node.Get<double>(key));
-      if (entry.terms.empty()) throw row.Error("terms", "needs at least one output: weight");
-      rows.push_back(entry);
-    }
-  }
-  return rows;
-}
-
-// T (rows x p) over the model's outputs; InputError naming an output that does not exist.
-Eigen::MatrixXd PostcompensatorMatrix(const std::vector<PostcompensatorRow>& rows, const SignalLayout& outputs) {
-  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(outputs.size()));
-  std::string known;
-  for (const auto& name : outputs.Names()) known += (known.empty() ? "" : ", ") + name;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (const auto& [output, weight] : rows[i].terms) {
-      const int index = outputs.Find(output);
-      if (index < 0) {
-        throw rows[i].node.Error(rows[i].node.IsScalar() ? "" : output,
-                                 "no output named '" + output + "' (outputs: " + known + ")");
-      }
-      T(static_cast<Eigen::Index>(i), index) += weight;
-    }
-  }
-  return T;
-}
-
-mfd::MfdOptions ReadMfdOptions(const ConfigNode& node) {
-  mfd::MfdOptions options;
-  options.balance = node.Get<bool>("balance", options.balance);
-  options.precompensator_pole_rad_s =
-      node.GetInRange("precompensator_pole", options.precompensator_pole_rad_s, 1e-6, 1e6, "a pole in rad/s, > 0");
-  options.minimum_phase_margin_rad_s =
-      node.GetInRange("minimum_phase_margin", options.minimum_phase_margin_rad_s, 0.0, 1e6, "rad/s, >= 0");
-  if (auto tolerances = node.OptionalChild("tolerances")) {
-    options.rank_tolerance = tolerances->GetInRange("rank", options.rank_tolerance, 1e-16, 0.1, "relative, (0, 0.1]");
-    options.rank_margin_factor =
-        tolerances->GetInRange("rank_margin_factor", options.rank_margin_factor, 1.0, 1e6, "a factor >= 1");
-    options.markov_zero_tolerance =
-        tolerances->GetInRange("markov_zero", options.markov_zero_tolerance, 1e-16, 0.1, "relative, (0, 0.1]");
-    options.coprimeness_tolerance =
-        tolerances->GetInRange("coprimeness", options.coprimeness_tolerance, 1e-16, 0.1, "relative, (0, 0.1]");
-    options.singular_gain_rcond =
-        tolerances->GetInRange("singular_gain_rcond", options.singular_gain_rcond, 1e-16, 0.1, "relative, (0, 0.1]");
-  }
-  if (auto grid = node.OptionalChild("grid")) {
-    options.grid_points = grid->Get<int>("points", options.grid_points);
-    if (options.grid_points < 2 || options.grid_points > 100000) throw grid->Error("points", "must be in [2, 100000]");
-    options.grid_low_factor = grid->GetInRange("low_factor", options.grid_low_factor, 1e-12, 1e12, "> 0");
-    options.grid_high_factor = grid->GetInRange("high_factor", options.grid_high_factor, 1e-12, 1e12, "> low_factor");
-  }
-  if (const std::string problem = options.Validate(); !problem.empty()) throw node.Error("", problem);
-  return options;
-}
 
 nlohmann::json ZerosToJson(const Eigen::VectorXcd& zeros) {
   nlohmann::json list = nlohmann::json::array();
@@ -204,22 +60,7 @@ void RegisterMfdCommand(CLI::App& app, int* exit_code) {
       const ConfigNode& config = *context.config;
       const ModelSpec spec = ReadModelSpec(config.Child("model"));
       const auto plant = model::MakePlant(spec.file, spec.options);
-      Sections sections;
-      sections.trim = config.OptionalChild("trim");
-      sections.operating_point = config.OptionalChild("operating_point");
-      if (sections.trim && sections.operating_point) {
-        throw config.Error("operating_point", "give either a trim: section or an operating_point:, not both");
-      }
-      if (!sections.trim && !sections.operating_point) {
-        throw config.Error("", "needs a trim: section (solved first) or an operating_point: {state, input}");
-      }
-      if (const auto linearize_node = config.OptionalChild("linearize")) {
-        sections.linearize_options = linearize::ReadLinearizeOptions(*linearize_node);
-        if (sections.trim) sections.trim_point = linearize_node->Get<int>("trim_point", 0);
-      }
-      if (const std::string problem = sections.linearize_options.Validate(); !problem.empty()) {
-        throw config.Error("linearize", problem);
-      }
+      const Sections sections = ReadSections(config, false);
       const auto mfd_node = config.OptionalChild("mfd");
       mfd::MfdOptions mfd_options;
       std::optional<ConfigNode> post_node, box_node;
@@ -230,13 +71,8 @@ void RegisterMfdCommand(CLI::App& app, int* exit_code) {
         box_node = mfd_node->OptionalChild("uncertainty_box");
         if (post_node) post_rows = ReadPostcompensatorRows(*post_node);
       }
-      std::vector<std::pair<std::string, double>> box;
-      if (box_node) {
-        for (const auto& key : box_node->Keys()) {
-          box.emplace_back(key, box_node->GetInRange(key, 0.0, 0.95, "a relative half-width in [0, 0.95]"));
-        }
-        if (box.size() > 8) throw config.Error("mfd.uncertainty_box", "at most 8 parameters (256 corners)");
-      }
+      const std::vector<std::pair<std::string, double>> box =
+          box_node ? ReadUncertaintyBox(*box_node) : std::vector<std::pair<std::string, double>>{};
       // The trim section is read here once so its keys are checked before any solve; the
       // solves below read it again for each plant (nominal and box corners).
       if (sections.trim) trim::ReadTrimSetup(*sections.trim, *plant);
