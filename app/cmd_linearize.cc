@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "app/stages.h"
 #include "core/error.h"
 #include "heli_model/model_factory.h"
 #include "linearize/linearize.h"
@@ -21,56 +22,23 @@ void RegisterLinearizeCommand(CLI::App& app, int* exit_code) {
     *exit_code = RunCommand("linearize", options, [](const CommandContext& context, nlohmann::json& report) {
       const ConfigNode& config = *context.config;
       const auto plant = model::MakePlantFromConfig(config.Child("model"));
-      const auto trim_node = config.OptionalChild("trim");
-      const auto point_node = config.OptionalChild("operating_point");
-      if (trim_node && point_node) {
-        throw config.Error("operating_point", "give either a trim: section or an operating_point:, not both");
-      }
-      if (!trim_node && !point_node) {
-        throw config.Error("", "needs a trim: section (solved first) or an operating_point: {state, input}");
-      }
-      const auto linearize_node = config.OptionalChild("linearize");
-      linearize::LinearizeOptions linearize_options;
-      int point_index = 0;
-      if (linearize_node) {
-        linearize_options = linearize::ReadLinearizeOptions(*linearize_node);
-        if (trim_node) point_index = linearize_node->Get<int>("trim_point", 0);
-      }
-      if (const std::string problem = linearize_options.Validate(); !problem.empty()) {
-        throw config.Error("linearize", problem);
-      }
-      Eigen::VectorXd x0, u0;
-      std::optional<trim::TrimSetup> setup;
-      if (trim_node) {
-        setup = trim::ReadTrimSetup(*trim_node, *plant);
-        if (point_index < 0 || point_index >= static_cast<int>(setup->points.size())) {
-          throw linearize_node->Error("trim_point", "no trim point " + std::to_string(point_index) + " (there are " +
-                                                        std::to_string(setup->points.size()) + ")");
-        }
-      } else {
-        std::tie(x0, u0) = linearize::ReadOperatingPoint(*point_node, *plant);
-      }
+      const Sections sections = ReadSections(config, false);
+      if (sections.trim) trim::ReadTrimSetup(*sections.trim, *plant);
+      if (sections.operating_point) linearize::ReadOperatingPoint(*sections.operating_point, *plant);
       context.FinishReadingConfig();
 
       std::ostringstream summary;
-      if (setup) {
-        const auto results = trim::SolveTrimSetup(*plant, *setup);
-        report["trim"] = trim::TrimReportJson(*setup, results, *plant);
-        const trim::TrimResult& trim = results[point_index];
-        if (!trim.ok) throw NumericalFailure("trim_not_converged", "trim point " + std::to_string(point_index) +
-                                                                       ": " + trim.message);
-        x0 = trim.x0;
-        u0 = trim.u0;
-        summary << trim.BriefReport() << "\n";
+      const OperatingModel at = LinearModelAt(*plant, sections, config);
+      if (sections.trim) report["trim"] = at.trim_report;
+      if (at.failure == "trim_not_converged") {
+        throw NumericalFailure("trim_not_converged",
+                               "trim point " + std::to_string(sections.trim_point) + ": " + at.message);
       }
-      linearize::LinearizeResult result;
-      try {
-        result = linearize::Linearize(*plant, x0, u0, linearize_options);
-      } catch (const InputError& error) {
-        throw config.Error("linearize", error.problem());
-      }
+      const Eigen::VectorXd& x0 = at.x0;
+      const Eigen::VectorXd& u0 = at.u0;
+      const linearize::LinearizeResult& result = at.linear;
       report.update(linearize::LinearizeResultToJson(result, *plant, x0, u0));
-      report["operating_point"]["source"] = setup ? "trim" : "operating_point";
+      report["operating_point"]["source"] = sections.trim ? "trim" : "operating_point";
       const auto& s = result.summary;
       summary << s.BriefReport() << "\n";
       summary << "states (" << result.model.num_states() << "):";
