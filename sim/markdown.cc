@@ -59,8 +59,8 @@ void MarkdownTable::AddRow(std::vector<std::string> cells) {
   rows_.push_back(std::move(cells));
 }
 
-void MarkdownTable::AddRow(std::string label, const std::vector<double>& values, int significant_digits,
-                           std::string_view nan_text) {
+void MarkdownTable::AddRow(std::string label, const std::vector<double>& values,
+                           int significant_digits, std::string_view nan_text) {
   std::vector<std::string> cells;
   cells.reserve(values.size() + 1);
   cells.push_back(std::move(label));
@@ -72,16 +72,20 @@ namespace {
 
 // Display width: UTF-8 continuation bytes do not count (good enough for "–", "µ", "°").
 std::size_t Width(const std::string& text) {
-  return static_cast<std::size_t>(std::count_if(text.begin(), text.end(),
-                                                 [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
+  return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
+    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  }));
 }
 
 std::string Pad(const std::string& text, std::size_t width, MarkdownAlign align) {
   const std::size_t gap = width > Width(text) ? width - Width(text) : 0;
   switch (align) {
-    case MarkdownAlign::kRight: return std::string(gap, ' ') + text;
-    case MarkdownAlign::kCenter: return std::string(gap / 2, ' ') + text + std::string(gap - gap / 2, ' ');
-    case MarkdownAlign::kLeft: break;
+    case MarkdownAlign::kRight:
+      return std::string(gap, ' ') + text;
+    case MarkdownAlign::kCenter:
+      return std::string(gap / 2, ' ') + text + std::string(gap - gap / 2, ' ');
+    case MarkdownAlign::kLeft:
+      break;
   }
   return text + std::string(gap, ' ');
 }
@@ -113,7 +117,8 @@ std::string MarkdownTable::ToString() const {
   for (std::size_t j = 0; j < n; ++j) {
     const bool left = align_[j] != MarkdownAlign::kRight, right = align_[j] != MarkdownAlign::kLeft;
     // ":---" left, "---:" right, ":---:" centre.
-    text += std::string(" ") + (left ? ":" : "-") + std::string(width[j] - 2, '-') + (right ? ":" : "-") + " |";
+    text += std::string(" ") + (left ? ":" : "-") + std::string(width[j] - 2, '-') +
+            (right ? ":" : "-") + " |";
   }
   text += "\n";
   for (std::size_t i = 1; i < escaped.size(); ++i) text += line(escaped[i]);

@@ -15,7 +15,8 @@ enum class MarkdownAlign { kLeft, kRight, kCenter };
 /// `value` with `significant_digits` significant digits: fixed notation for 1e-3 <= |value| <
 /// 1e6 ("0.0123", "12.3", "12300"), otherwise scientific ("1.23e-05"); 0 as "0"; NaN as
 /// `nan_text`; +-infinity as "inf"/"-inf".
-std::string FormatSignificant(double value, int significant_digits = 3, std::string_view nan_text = "n/a");
+std::string FormatSignificant(double value, int significant_digits = 3,
+                              std::string_view nan_text = "n/a");
 
 /// Escapes one cell's text for a table row.
 std::string EscapeMarkdownCell(std::string_view text);

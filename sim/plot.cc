@@ -44,12 +44,23 @@ std::string Escape(const std::string& text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -144,7 +155,8 @@ std::string FormatTick(double value, double step) {
   if (magnitude >= 1e6 || std::abs(step) < 1e-5) {
     std::snprintf(text, sizeof text, "%.4g", value);
   } else {
-    const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(std::abs(step)) + 1e-9)));
+    const int decimals =
+        std::max(0, -static_cast<int>(std::floor(std::log10(std::abs(step)) + 1e-9)));
     std::snprintf(text, sizeof text, "%.*f", decimals, value);
   }
   std::string s = text;
@@ -153,8 +165,9 @@ std::string FormatTick(double value, double step) {
 }
 
 std::vector<std::size_t> DecimateIndices(const std::vector<double>& x, const std::vector<double>& y,
-                                         std::size_t begin, std::size_t end, double x_lo, double x_hi,
-                                         double y_lo, double y_hi, double columns, double rows) {
+                                         std::size_t begin, std::size_t end, double x_lo,
+                                         double x_hi, double y_lo, double y_hi, double columns,
+                                         double rows) {
   std::vector<std::size_t> kept;
   if (begin >= end) return kept;
   const bool monotone = std::is_sorted(x.begin() + begin, x.begin() + end);
@@ -181,13 +194,13 @@ std::vector<std::size_t> DecimateIndices(const std::vector<double>& x, const std
     }
     return kept;
   }
-  // A curve: drop points within a quarter pixel of the last kept one; always keep the end.
+  // A curve: drop points within half a pixel of the last kept one; always keep the end.
   const double sx = columns / std::max(x_hi - x_lo, 1e-300);
   const double sy = rows / std::max(y_hi - y_lo, 1e-300);
   kept.push_back(begin);
   for (std::size_t i = begin + 1; i + 1 < end; ++i) {
     const double dx = (x[i] - x[kept.back()]) * sx, dy = (y[i] - y[kept.back()]) * sy;
-    if (dx * dx + dy * dy >= 0.0625) kept.push_back(i);
+    if (dx * dx + dy * dy >= 0.25) kept.push_back(i);
   }
   if (end - begin > 1) kept.push_back(end - 1);
   return kept;
@@ -196,7 +209,8 @@ std::vector<std::size_t> DecimateIndices(const std::vector<double>& x, const std
 PlotAxes ComputePlotAxes(const PlotSpec& spec) {
   Range xr, yr;
   for (const auto& s : spec.series) {
-    HELIADAPT_CHECK(s.x.size() == s.y.size(), "plot series '" + s.label + "' has x and y of different lengths");
+    HELIADAPT_CHECK(s.x.size() == s.y.size(),
+                    "plot series '" + s.label + "' has x and y of different lengths");
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
         xr.Add(s.x[i]);
@@ -213,8 +227,8 @@ PlotAxes ComputePlotAxes(const PlotSpec& spec) {
   if (yr.empty()) yr = {0.0, 1.0};
 
   PlotAxes axes;
-  const double left = 72.0, right = 20.0 + LegendWidthPx(spec), top = spec.title.empty() ? 20.0 : 40.0,
-               bottom = 56.0;
+  const double left = 72.0, right = 20.0 + LegendWidthPx(spec),
+               top = spec.title.empty() ? 20.0 : 40.0, bottom = 56.0;
   axes.box_left_px = left;
   axes.box_top_px = top;
   axes.box_width_px = std::max(50.0, spec.width_px - left - right);
@@ -232,12 +246,16 @@ PlotAxes ComputePlotAxes(const PlotSpec& spec) {
     // One scale for both axes: the smaller of the two; the other axis widens about its centre.
     const double scale = std::min(axes.box_width_px / (axes.x_max - axes.x_min),
                                   axes.box_height_px / (axes.y_max - axes.y_min));
-    const double x_half = 0.5 * axes.box_width_px / scale, y_half = 0.5 * axes.box_height_px / scale;
-    const double xc = 0.5 * (axes.x_min + axes.x_max), yc = 0.5 * (axes.y_min + axes.y_max);
-    axes.x_min = xc - x_half;
-    axes.x_max = xc + x_half;
-    axes.y_min = yc - y_half;
-    axes.y_max = yc + y_half;
+    // The binding axis keeps its exact tick range.
+    auto widen = [](double& lo, double& hi, double half) {
+      const double centre = 0.5 * (lo + hi);
+      if (half > 0.5 * (hi - lo)) {
+        lo = std::min(lo, centre - half);
+        hi = std::max(hi, centre + half);
+      }
+    };
+    widen(axes.x_min, axes.x_max, 0.5 * axes.box_width_px / scale);
+    widen(axes.y_min, axes.y_max, 0.5 * axes.box_height_px / scale);
     axes.x_ticks = TicksInside(axes.x_min, axes.x_max, x_target);
     axes.y_ticks = TicksInside(axes.y_min, axes.y_max, y_target);
   }
@@ -246,7 +264,8 @@ PlotAxes ComputePlotAxes(const PlotSpec& spec) {
 
 std::string RenderSvg(const PlotSpec& spec) {
   const PlotAxes axes = ComputePlotAxes(spec);
-  const double bl = axes.box_left_px, bt = axes.box_top_px, bw = axes.box_width_px, bh = axes.box_height_px;
+  const double bl = axes.box_left_px, bt = axes.box_top_px, bw = axes.box_width_px,
+               bh = axes.box_height_px;
   const double br = bl + bw, bb = bt + bh;
   auto px = [&](double x) { return bl + (x - axes.x_min) * axes.x_px_per_unit(); };
   auto py = [&](double y) { return bb - (y - axes.y_min) * axes.y_px_per_unit(); };
@@ -255,23 +274,25 @@ std::string RenderSvg(const PlotSpec& spec) {
   svg += "<?xml version=\"1.0\" encoding=\"UTF-8\" standalone=\"no\"?>\n";
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + Num(spec.width_px) +
          "\" height=\"" + Num(spec.height_px) + "\" viewBox=\"0 0 " + Num(spec.width_px) + " " +
-         Num(spec.height_px) + "\" font-family=\"DejaVu Sans, Arial, Helvetica, sans-serif\" font-size=\"" +
+         Num(spec.height_px) +
+         "\" font-family=\"DejaVu Sans, Arial, Helvetica, sans-serif\" font-size=\"" +
          Num(kFontPx) + "\">\n";
-  svg += "<defs><clipPath id=\"plotbox\"><rect x=\"" + Num(bl) + "\" y=\"" + Num(bt) + "\" width=\"" + Num(bw) +
-         "\" height=\"" + Num(bh) + "\"/></clipPath></defs>\n";
-  svg += "<rect x=\"0\" y=\"0\" width=\"" + Num(spec.width_px) + "\" height=\"" + Num(spec.height_px) +
-         "\" fill=\"white\"/>\n";
+  svg += "<defs><clipPath id=\"plotbox\"><rect x=\"" + Num(bl) + "\" y=\"" + Num(bt) +
+         "\" width=\"" + Num(bw) + "\" height=\"" + Num(bh) + "\"/></clipPath></defs>\n";
+  svg += "<rect x=\"0\" y=\"0\" width=\"" + Num(spec.width_px) + "\" height=\"" +
+         Num(spec.height_px) + "\" fill=\"white\"/>\n";
 
   // Shaded windows under everything else.
   for (const auto& w : spec.windows) {
     if (!std::isfinite(w.x0) || !std::isfinite(w.x1)) continue;
     const double x0 = std::clamp(px(std::min(w.x0, w.x1)), bl, br);
     const double x1 = std::clamp(px(std::max(w.x0, w.x1)), bl, br);
-    svg += "<g class=\"window\"><rect x=\"" + Num(x0) + "\" y=\"" + Num(bt) + "\" width=\"" + Num(x1 - x0) +
-           "\" height=\"" + Num(bh) + "\" fill=\"#000000\" fill-opacity=\"0.07\"/>";
+    svg += "<g class=\"window\"><rect x=\"" + Num(x0) + "\" y=\"" + Num(bt) + "\" width=\"" +
+           Num(x1 - x0) + "\" height=\"" + Num(bh) + "\" fill=\"#000000\" fill-opacity=\"0.07\"/>";
     if (!w.label.empty()) {
       svg += "<text x=\"" + Num(0.5 * (x0 + x1)) + "\" y=\"" + Num(bt + 14) +
-             "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#333333\">" + Escape(w.label) + "</text>";
+             "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#333333\">" + Escape(w.label) +
+             "</text>";
     }
     svg += "</g>\n";
   }
@@ -279,34 +300,38 @@ std::string RenderSvg(const PlotSpec& spec) {
   // Grid, ticks and tick labels.
   svg += "<g class=\"grid\" stroke=\"#dddddd\" stroke-width=\"1\">\n";
   for (double t : axes.x_ticks) {
-    svg += "<line x1=\"" + Num(px(t)) + "\" y1=\"" + Num(bt) + "\" x2=\"" + Num(px(t)) + "\" y2=\"" + Num(bb) + "\"/>\n";
+    svg += "<line x1=\"" + Num(px(t)) + "\" y1=\"" + Num(bt) + "\" x2=\"" + Num(px(t)) +
+           "\" y2=\"" + Num(bb) + "\"/>\n";
   }
   for (double t : axes.y_ticks) {
-    svg += "<line x1=\"" + Num(bl) + "\" y1=\"" + Num(py(t)) + "\" x2=\"" + Num(br) + "\" y2=\"" + Num(py(t)) + "\"/>\n";
+    svg += "<line x1=\"" + Num(bl) + "\" y1=\"" + Num(py(t)) + "\" x2=\"" + Num(br) + "\" y2=\"" +
+           Num(py(t)) + "\"/>\n";
   }
   svg += "</g>\n<g class=\"ticks\" fill=\"#000000\">\n";
   const double x_step = TickStep(axes.x_ticks), y_step = TickStep(axes.y_ticks);
   for (double t : axes.x_ticks) {
-    svg += "<line x1=\"" + Num(px(t)) + "\" y1=\"" + Num(bb) + "\" x2=\"" + Num(px(t)) + "\" y2=\"" + Num(bb + 5) +
-           "\" stroke=\"#000000\"/><text x=\"" + Num(px(t)) + "\" y=\"" + Num(bb + 18) +
-           "\" text-anchor=\"middle\">" + FormatTick(t, x_step) + "</text>\n";
+    svg += "<line x1=\"" + Num(px(t)) + "\" y1=\"" + Num(bb) + "\" x2=\"" + Num(px(t)) +
+           "\" y2=\"" + Num(bb + 5) + "\" stroke=\"#000000\"/><text x=\"" + Num(px(t)) + "\" y=\"" +
+           Num(bb + 18) + "\" text-anchor=\"middle\">" + FormatTick(t, x_step) + "</text>\n";
   }
   for (double t : axes.y_ticks) {
-    svg += "<line x1=\"" + Num(bl - 5) + "\" y1=\"" + Num(py(t)) + "\" x2=\"" + Num(bl) + "\" y2=\"" + Num(py(t)) +
-           "\" stroke=\"#000000\"/><text x=\"" + Num(bl - 8) + "\" y=\"" + Num(py(t) + 4) +
-           "\" text-anchor=\"end\">" + FormatTick(t, y_step) + "</text>\n";
+    svg += "<line x1=\"" + Num(bl - 5) + "\" y1=\"" + Num(py(t)) + "\" x2=\"" + Num(bl) +
+           "\" y2=\"" + Num(py(t)) + "\" stroke=\"#000000\"/><text x=\"" + Num(bl - 8) + "\" y=\"" +
+           Num(py(t) + 4) + "\" text-anchor=\"end\">" + FormatTick(t, y_step) + "</text>\n";
   }
   svg += "</g>\n";
 
   // Series, clipped to the box.
-  svg += "<g class=\"series\" clip-path=\"url(#plotbox)\" fill=\"none\" stroke-width=\"1.6\" "
-         "stroke-linejoin=\"round\">\n";
+  svg +=
+      "<g class=\"series\" clip-path=\"url(#plotbox)\" fill=\"none\" stroke-width=\"1.6\" "
+      "stroke-linejoin=\"round\">\n";
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const PlotSeries& s = spec.series[k];
     const char* dash = DashArray(s, k);
     const std::string color = Color(s, k);
     std::size_t finite = 0;
-    for (std::size_t i = 0; i < s.x.size(); ++i) finite += std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      finite += std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
     const bool decimate = finite > spec.max_points;
     std::string path, dots;
     std::size_t i = 0;
@@ -317,13 +342,14 @@ std::string RenderSvg(const PlotSpec& spec) {
       const std::size_t end = i;
       if (begin == end) break;
       if (end - begin == 1) {  // an isolated point would not show as a path
-        dots += "<circle cx=\"" + Num(px(s.x[begin])) + "\" cy=\"" + Num(py(s.y[begin])) + "\" r=\"1.6\" fill=\"" +
-                color + "\" stroke=\"none\"/>\n";
+        dots += "<circle cx=\"" + Num(px(s.x[begin])) + "\" cy=\"" + Num(py(s.y[begin])) +
+                "\" r=\"1.6\" fill=\"" + color + "\" stroke=\"none\"/>\n";
         continue;
       }
       std::vector<std::size_t> indices;
       if (decimate) {
-        indices = DecimateIndices(s.x, s.y, begin, end, axes.x_min, axes.x_max, axes.y_min, axes.y_max, bw, bh);
+        indices = DecimateIndices(s.x, s.y, begin, end, axes.x_min, axes.x_max, axes.y_min,
+                                  axes.y_max, bw, bh);
       } else {
         for (std::size_t j = begin; j < end; ++j) indices.push_back(j);
       }
@@ -335,7 +361,8 @@ std::string RenderSvg(const PlotSpec& spec) {
     svg += "<g class=\"line\" stroke=\"" + color + "\">";
     if (!s.label.empty()) svg += "<title>" + Escape(s.label) + "</title>";
     if (!path.empty()) {
-      svg += "<path d=\"" + path + "\"" + (*dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") + "/>";
+      svg += "<path d=\"" + path + "\"" +
+             (*dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") + "/>";
     }
     svg += dots + "</g>\n";
   }
@@ -345,18 +372,24 @@ std::string RenderSvg(const PlotSpec& spec) {
   for (const auto& m : spec.markers) {
     if (!std::isfinite(m.x)) continue;
     const double x = px(m.x);
-    svg += "<g class=\"marker\"><line x1=\"" + Num(x) + "\" y1=\"" + Num(bt) + "\" x2=\"" + Num(x) + "\" y2=\"" +
-           Num(bb) + "\" stroke=\"#444444\" stroke-width=\"1.2\" stroke-dasharray=\"6,3\"/>";
+    svg += "<g class=\"marker\"><line x1=\"" + Num(x) + "\" y1=\"" + Num(bt) + "\" x2=\"" + Num(x) +
+           "\" y2=\"" + Num(bb) +
+           "\" stroke=\"#444444\" stroke-width=\"1.2\" stroke-dasharray=\"6,3\"/>";
     if (!m.label.empty()) {
-      svg += "<text transform=\"translate(" + Num(x - 4) + "," + Num(bt + 6) +
-             ") rotate(-90)\" text-anchor=\"end\" font-size=\"11\" fill=\"#222222\">" + Escape(m.label) + "</text>";
+      // A light backing so the label stays readable where it crosses the data.
+      const double length = 6.2 * static_cast<double>(m.label.size()) + 4;
+      svg += "<rect x=\"" + Num(x - 17) + "\" y=\"" + Num(bt + 4) + "\" width=\"13\" height=\"" +
+             Num(length) + "\" fill=\"#ffffff\" fill-opacity=\"0.8\"/>";
+      svg += "<text transform=\"translate(" + Num(x - 7) + "," + Num(bt + 6) +
+             ") rotate(-90)\" text-anchor=\"end\" font-size=\"11\" fill=\"#222222\">" +
+             Escape(m.label) + "</text>";
     }
     svg += "</g>\n";
   }
 
   // Frame, labels, title.
-  svg += "<rect x=\"" + Num(bl) + "\" y=\"" + Num(bt) + "\" width=\"" + Num(bw) + "\" height=\"" + Num(bh) +
-         "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
+  svg += "<rect x=\"" + Num(bl) + "\" y=\"" + Num(bt) + "\" width=\"" + Num(bw) + "\" height=\"" +
+         Num(bh) + "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
   if (!spec.x_label.empty()) {
     svg += "<text class=\"x-label\" x=\"" + Num(bl + 0.5 * bw) + "\" y=\"" + Num(bb + 40) +
            "\" text-anchor=\"middle\">" + Escape(spec.x_label) + "</text>\n";
@@ -366,8 +399,10 @@ std::string RenderSvg(const PlotSpec& spec) {
            ") rotate(-90)\" text-anchor=\"middle\">" + Escape(spec.y_label) + "</text>\n";
   }
   if (!spec.title.empty()) {
-    svg += "<text class=\"title\" x=\"" + Num(bl + 0.5 * bw) + "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" "
-           "font-weight=\"bold\">" + Escape(spec.title) + "</text>\n";
+    svg += "<text class=\"title\" x=\"" + Num(bl + 0.5 * bw) +
+           "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\" "
+           "font-weight=\"bold\">" +
+           Escape(spec.title) + "</text>\n";
   }
 
   // Legend right of the box.
@@ -379,10 +414,10 @@ std::string RenderSvg(const PlotSpec& spec) {
       if (s.label.empty()) continue;
       const char* dash = DashArray(s, k);
       const double x0 = br + 12;
-      svg += "<line x1=\"" + Num(x0) + "\" y1=\"" + Num(y) + "\" x2=\"" + Num(x0 + 32) + "\" y2=\"" + Num(y) +
-             "\" stroke=\"" + Color(s, k) + "\" stroke-width=\"1.6\"" +
-             (*dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") + "/><text x=\"" + Num(x0 + 38) +
-             "\" y=\"" + Num(y + 4) + "\">" + Escape(s.label) + "</text>\n";
+      svg += "<line x1=\"" + Num(x0) + "\" y1=\"" + Num(y) + "\" x2=\"" + Num(x0 + 32) +
+             "\" y2=\"" + Num(y) + "\" stroke=\"" + Color(s, k) + "\" stroke-width=\"1.6\"" +
+             (*dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") + "/><text x=\"" +
+             Num(x0 + 38) + "\" y=\"" + Num(y + 4) + "\">" + Escape(s.label) + "</text>\n";
       y += 18;
     }
     svg += "</g>\n";
@@ -391,7 +426,9 @@ std::string RenderSvg(const PlotSpec& spec) {
   return svg;
 }
 
-void WriteSvg(const std::filesystem::path& path, const PlotSpec& spec) { WriteFileAtomically(path, RenderSvg(spec)); }
+void WriteSvg(const std::filesystem::path& path, const PlotSpec& spec) {
+  WriteFileAtomically(path, RenderSvg(spec));
+}
 
 namespace {
 
@@ -405,8 +442,8 @@ int RequireColumn(const TraceTable& trace, const std::string& column) {
   return index;
 }
 
-PlotSeries SeriesOfColumns(const TraceTable& trace, int x_index, int y_index, std::string label, double t0_s,
-                           double t1_s) {
+PlotSeries SeriesOfColumns(const TraceTable& trace, int x_index, int y_index, std::string label,
+                           double t0_s, double t1_s) {
   const int t_index = RequireColumn(trace, "t");
   PlotSeries series;
   series.label = std::move(label);
@@ -421,16 +458,17 @@ PlotSeries SeriesOfColumns(const TraceTable& trace, int x_index, int y_index, st
 
 }  // namespace
 
-PlotSeries TimeSeriesFromTrace(const TraceTable& trace, const std::string& y_column, std::string label, double t0_s,
-                               double t1_s) {
-  return SeriesOfColumns(trace, RequireColumn(trace, "t"), RequireColumn(trace, y_column), std::move(label), t0_s,
-                         t1_s);
+PlotSeries TimeSeriesFromTrace(const TraceTable& trace, const std::string& y_column,
+                               std::string label, double t0_s, double t1_s) {
+  return SeriesOfColumns(trace, RequireColumn(trace, "t"), RequireColumn(trace, y_column),
+                         std::move(label), t0_s, t1_s);
 }
 
-PlotSeries XYSeriesFromTrace(const TraceTable& trace, const std::string& x_column, const std::string& y_column,
-                             std::string label, double t0_s, double t1_s) {
-  return SeriesOfColumns(trace, RequireColumn(trace, x_column), RequireColumn(trace, y_column), std::move(label),
-                         t0_s, t1_s);
+PlotSeries XYSeriesFromTrace(const TraceTable& trace, const std::string& x_column,
+                             const std::string& y_column, std::string label, double t0_s,
+                             double t1_s) {
+  return SeriesOfColumns(trace, RequireColumn(trace, x_column), RequireColumn(trace, y_column),
+                         std::move(label), t0_s, t1_s);
 }
 
 std::string ColumnLabel(const TraceTable& trace, const std::string& column) {

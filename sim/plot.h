@@ -18,7 +18,7 @@
 //    in pixels on both axes (the ranges are widened around their centres instead);
 //  - series longer than `max_points` are decimated: when x is non-decreasing (time plots) to the
 //    first, minimum, maximum and last point of every pixel column, so no extreme is lost; for
-//    other curves (X-Y plots) points closer than a quarter pixel to the last kept one are
+//    other curves (X-Y plots) points closer than half a pixel to the last kept one are
 //    dropped;
 //  - up to 8 series get distinct colours (Okabe and Ito's colour-blind-safe palette, "Color
 //    Universal Design", 2008, with grey for their yellow, which is unreadable on white) AND
@@ -94,8 +94,9 @@ std::string FormatTick(double value, double step);
 /// Decimation of one finite run of points for a plot `columns` pixel columns wide over
 /// [x_lo, x_hi] (see the header comment). Returns the kept indices, in order.
 std::vector<std::size_t> DecimateIndices(const std::vector<double>& x, const std::vector<double>& y,
-                                         std::size_t begin, std::size_t end, double x_lo, double x_hi,
-                                         double y_lo, double y_hi, double columns, double rows);
+                                         std::size_t begin, std::size_t end, double x_lo,
+                                         double x_hi, double y_lo, double y_hi, double columns,
+                                         double rows);
 
 // ---- Series from traces ------------------------------------------------------------------
 
@@ -103,8 +104,9 @@ inline constexpr double kWholeRun = std::numeric_limits<double>::infinity();
 
 /// Column `y_column` against the time column "t" over rows with t0_s <= t < t1_s. Throws
 /// InputError (key = the column name) when a column does not exist.
-PlotSeries TimeSeriesFromTrace(const TraceTable& trace, const std::string& y_column, std::string label,
-                               double t0_s = -kWholeRun, double t1_s = kWholeRun);
+PlotSeries TimeSeriesFromTrace(const TraceTable& trace, const std::string& y_column,
+                               std::string label, double t0_s = -kWholeRun,
+                               double t1_s = kWholeRun);
 
 /// Column `x_column` against column `y_column` over the rows with t0_s <= t < t1_s (an X-Y plot
 /// of one time window, e.g. the first or the eighth cycle).

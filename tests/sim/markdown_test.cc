@@ -1,9 +1,9 @@
 #include "sim/markdown.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 namespace heliadapt::sim {
 namespace {
@@ -34,8 +34,9 @@ TEST(MarkdownTest, EscapesPipesBackslashesAndLineBreaks) {
 }
 
 TEST(MarkdownTest, TableRoundTripsItsCells) {
-  MarkdownTable table({"controller", "rms |e| [ft/s]", "overshoot [%]", "note"},
-                      {MarkdownAlign::kLeft, MarkdownAlign::kRight, MarkdownAlign::kRight, MarkdownAlign::kCenter});
+  MarkdownTable table(
+      {"controller", "rms |e| [ft/s]", "overshoot [%]", "note"},
+      {MarkdownAlign::kLeft, MarkdownAlign::kRight, MarkdownAlign::kRight, MarkdownAlign::kCenter});
   table.AddRow({"adaptive", "0.123", "4.5", "a\\b | c"});
   table.AddRow({"lq", "", "n/a", "\u00b5s, \u2013"});
   table.AddRow("di", {0.0456789, kNaN, 12.0}, 3);
@@ -51,11 +52,13 @@ TEST(MarkdownTest, TableRoundTripsItsCells) {
 }
 
 TEST(MarkdownTest, AlignmentLineAndEqualColumnCounts) {
-  MarkdownTable table({"a", "b", "c"}, {MarkdownAlign::kLeft, MarkdownAlign::kRight, MarkdownAlign::kCenter});
+  MarkdownTable table({"a", "b", "c"},
+                      {MarkdownAlign::kLeft, MarkdownAlign::kRight, MarkdownAlign::kCenter});
   table.AddRow({"x|y", "1", "2"});
   const std::string text = table.ToString();
-  const std::string second = text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n') - 1);
-  EXPECT_EQ(second, "| :-- | --: | :-: |") << text;
+  const std::string second =
+      text.substr(text.find('\n') + 1, text.find('\n', text.find('\n') + 1) - text.find('\n') - 1);
+  EXPECT_EQ(second, "| :--- | --: | :-: |") << text;  // the escaped "x\\|y" is 4 wide
   // Every line has four unescaped pipes, and all lines have the same width (padding).
   std::size_t start = 0, width = 0;
   while (start < text.size()) {
@@ -63,8 +66,10 @@ TEST(MarkdownTest, AlignmentLineAndEqualColumnCounts) {
     const std::string line = text.substr(start, end - start);
     int pipes = 0;
     for (std::size_t i = 0; i < line.size(); ++i) {
-      if (line[i] == '\\') ++i;
-      else if (line[i] == '|') ++pipes;
+      if (line[i] == '\\')
+        ++i;
+      else if (line[i] == '|')
+        ++pipes;
     }
     EXPECT_EQ(pipes, 4) << line;
     if (width == 0) width = line.size();
