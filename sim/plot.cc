@@ -476,4 +476,98 @@ std::string ColumnLabel(const TraceTable& trace, const std::string& column) {
   return trace.names()[index] + " [" + trace.units()[index] + "]";
 }
 
+namespace {
+
+// Controllers' lines: the reference model takes black "dashed".
+constexpr std::array<const char*, 7> kControllerStyles = {
+    "solid", "dotted", "dashdot", "longdash", "dashdotdot", "shortdash", "longdashdot"};
+
+std::string DisplayLabel(const TraceTable& trace, const std::string& column,
+                         const ComparisonPlotOptions& options) {
+  const int index = RequireColumn(trace, column);
+  return column + " [" +
+         (options.display_unit.empty() ? trace.units()[index] : options.display_unit) + "]";
+}
+
+void Scale(std::vector<double>& values, const ComparisonPlotOptions& options) {
+  if (options.display_unit.empty()) return;
+  for (double& v : values) v *= options.display_scale;
+}
+
+const TraceTable* FirstWith(const std::vector<NamedTrace>& traces,
+                            const std::vector<std::string>& columns) {
+  for (const auto& named : traces) {
+    HELIADAPT_CHECK(named.trace != nullptr,
+                    "comparison plot without a trace for " + named.controller);
+    if (std::all_of(columns.begin(), columns.end(),
+                    [&](const std::string& c) { return named.trace->Find(c) >= 0; })) {
+      return named.trace;
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+PlotSpec ComparisonTimePlot(const std::vector<NamedTrace>& traces, const std::string& output,
+                            const ComparisonPlotOptions& options) {
+  PlotSpec spec;
+  spec.title = options.title;
+  spec.x_label = "t [s]";
+  if (const TraceTable* reference = FirstWith(traces, {output + "_ref"})) {
+    PlotSeries s = TimeSeriesFromTrace(*reference, output + "_ref", "reference model", options.t0_s,
+                                       options.t1_s);
+    s.color = "#000000";
+    s.style = "dashed";
+    Scale(s.y, options);
+    spec.series.push_back(std::move(s));
+  }
+  for (std::size_t k = 0; k < traces.size(); ++k) {
+    HELIADAPT_CHECK(traces[k].trace != nullptr,
+                    "comparison plot without a trace for " + traces[k].controller);
+    if (spec.y_label.empty()) spec.y_label = DisplayLabel(*traces[k].trace, output, options);
+    PlotSeries s = TimeSeriesFromTrace(*traces[k].trace, output, traces[k].controller, options.t0_s,
+                                       options.t1_s);
+    s.color = kPalette[k % 6];  // the six colours other than black and grey
+    s.style = kControllerStyles[k % kControllerStyles.size()];
+    Scale(s.y, options);
+    spec.series.push_back(std::move(s));
+  }
+  if (std::isfinite(options.adaptation_stop_s))
+    spec.markers.push_back({options.adaptation_stop_s, "adaptation stopped"});
+  return spec;
+}
+
+PlotSpec ComparisonXYPlot(const std::vector<NamedTrace>& traces, const std::string& x_output,
+                          const std::string& y_output, const ComparisonPlotOptions& options) {
+  PlotSpec spec;
+  spec.title = options.title;
+  spec.equal_aspect = true;
+  if (const TraceTable* reference = FirstWith(traces, {x_output + "_ref", y_output + "_ref"})) {
+    PlotSeries s = XYSeriesFromTrace(*reference, x_output + "_ref", y_output + "_ref",
+                                     "reference model", options.t0_s, options.t1_s);
+    s.color = "#000000";
+    s.style = "dashed";
+    Scale(s.x, options);
+    Scale(s.y, options);
+    spec.series.push_back(std::move(s));
+  }
+  for (std::size_t k = 0; k < traces.size(); ++k) {
+    HELIADAPT_CHECK(traces[k].trace != nullptr,
+                    "comparison plot without a trace for " + traces[k].controller);
+    if (spec.x_label.empty()) {
+      spec.x_label = DisplayLabel(*traces[k].trace, x_output, options);
+      spec.y_label = DisplayLabel(*traces[k].trace, y_output, options);
+    }
+    PlotSeries s = XYSeriesFromTrace(*traces[k].trace, x_output, y_output, traces[k].controller,
+                                     options.t0_s, options.t1_s);
+    s.color = kPalette[k % 6];
+    s.style = kControllerStyles[k % kControllerStyles.size()];
+    Scale(s.x, options);
+    Scale(s.y, options);
+    spec.series.push_back(std::move(s));
+  }
+  return spec;
+}
+
 }  // namespace heliadapt::sim

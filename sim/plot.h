@@ -117,4 +117,35 @@ PlotSeries XYSeriesFromTrace(const TraceTable& trace, const std::string& x_colum
 /// "name [unit]" of a trace column, for axis labels. Throws InputError when it does not exist.
 std::string ColumnLabel(const TraceTable& trace, const std::string& column);
 
+// ---- The report's figures -----------------------------------------------------------------
+
+/// One controller's run, for the comparison figures.
+struct NamedTrace {
+  std::string controller;  ///< legend label: "adaptive", "lq", ...
+  const TraceTable* trace = nullptr;
+};
+
+struct ComparisonPlotOptions {
+  std::string title;                           ///< empty: none
+  double t0_s = -kWholeRun, t1_s = kWholeRun;  ///< time window [t0, t1)
+  /// A marker "adaptation stopped" at this time when finite (time plots only).
+  double adaptation_stop_s = std::numeric_limits<double>::quiet_NaN();
+  /// Display unit: shown value = display_scale * trace value (e.g. 1 / 0.3048 and "ft/s" for
+  /// the paper's units). Empty unit: the trace's unit, scale 1.
+  std::string display_unit;
+  double display_scale = 1.0;
+};
+
+/// The paper's time figure: the reference model of `output` (column `output + "_ref"` of the
+/// first trace that has it; black, dashed) and `output` of every trace, one line per
+/// controller. Throws InputError when a trace lacks `output`.
+PlotSpec ComparisonTimePlot(const std::vector<NamedTrace>& traces, const std::string& output,
+                            const ComparisonPlotOptions& options = {});
+
+/// The paper's X-Y figure (U_g vs W_g, Y_g vs X_g): `x_output` against `y_output` of every
+/// trace over the time window, with the reference model (`NAME_ref` columns of the first trace
+/// that has both) dashed, and equal aspect.
+PlotSpec ComparisonXYPlot(const std::vector<NamedTrace>& traces, const std::string& x_output,
+                          const std::string& y_output, const ComparisonPlotOptions& options = {});
+
 }  // namespace heliadapt::sim

@@ -372,6 +372,56 @@ TEST(PlotTest, SeriesFromTraceColumnsAndWindows) {
   EXPECT_THROW(ColumnLabel(trace, "v"), InputError);
 }
 
+TraceTable ControllerTrace(double gain) {
+  TraceTable trace;
+  for (const char* name : {"t", "u", "u_ref", "w", "w_ref"})
+    trace.AddColumn(name, name[0] == 't' ? "s" : "m/s");
+  for (int i = 0; i < 200; ++i) {
+    const double t = 0.1 * i;
+    auto& row = trace.NewRow();
+    row[0] = t;
+    row[1] = gain * std::cos(t);
+    row[2] = std::cos(t);
+    row[3] = gain * std::sin(t);
+    row[4] = std::sin(t);
+  }
+  return trace;
+}
+
+TEST(PlotTest, ComparisonFiguresHaveTheReferenceModelAndOneLinePerController) {
+  const TraceTable adaptive = ControllerTrace(1.1), lq = ControllerTrace(0.8);
+  ComparisonPlotOptions options;
+  options.title = "U_g";
+  options.adaptation_stop_s = 12.0;
+  options.display_unit = "ft/s";
+  options.display_scale = 1.0 / 0.3048;
+  options.t0_s = 5.0;
+  const PlotSpec time = ComparisonTimePlot({{"adaptive", &adaptive}, {"lq", &lq}}, "u", options);
+  ASSERT_EQ(time.series.size(), 3u);
+  EXPECT_EQ(time.series[0].label, "reference model");
+  EXPECT_EQ(time.series[0].style, "dashed");
+  EXPECT_EQ(time.series[1].label, "adaptive");
+  EXPECT_EQ(time.series[2].label, "lq");
+  EXPECT_NE(time.series[1].style, time.series[2].style);
+  EXPECT_NE(time.series[1].color, time.series[2].color);
+  EXPECT_EQ(time.y_label, "u [ft/s]");
+  EXPECT_EQ(time.x_label, "t [s]");
+  EXPECT_DOUBLE_EQ(time.series[2].x.front(), 5.0);
+  EXPECT_DOUBLE_EQ(time.series[2].y.front(), 0.8 * std::cos(5.0) / 0.3048);
+  ASSERT_EQ(time.markers.size(), 1u);
+  EXPECT_EQ(time.markers[0].label, "adaptation stopped");
+  EXPECT_EQ(XmlProblem(RenderSvg(time)), "");
+
+  const PlotSpec xy = ComparisonXYPlot({{"adaptive", &adaptive}, {"lq", &lq}}, "u", "w", options);
+  EXPECT_TRUE(xy.equal_aspect);
+  ASSERT_EQ(xy.series.size(), 3u);
+  EXPECT_EQ(xy.x_label, "u [ft/s]");
+  EXPECT_EQ(xy.y_label, "w [ft/s]");
+  EXPECT_DOUBLE_EQ(xy.series[1].x.front(), 1.1 * std::cos(5.0) / 0.3048);
+  EXPECT_TRUE(xy.markers.empty());
+  EXPECT_THROW(ComparisonTimePlot({{"adaptive", &adaptive}}, "q"), InputError);
+}
+
 std::string ReadFile(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream text;
