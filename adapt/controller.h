@@ -46,6 +46,9 @@ class Controller {
   virtual Eigen::VectorXd ReferenceOutputs() const { return {}; }
   virtual Eigen::VectorXd TrimEstimate() const { return {}; }
   virtual double ParameterNorm() const { return 0.0; }
+  /// The tracked outputs as the controller saw them at its last sample (same order as
+  /// commanded_outputs(); empty when the controller does not say).
+  virtual Eigen::VectorXd TrackedOutputs() const { return {}; }
   /// Current parameters, for "what was learned" reports.
   virtual nlohmann::json ParametersJson() const { return nlohmann::json::object(); }
 };

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   RegisterLinearizeCommand(app, &exit_code);
   RegisterMfdCommand(app, &exit_code);
   RegisterDesignCommand(app, &exit_code);
-  RegisterPendingCommands(app, &exit_code);
+  RegisterScenarioCommands(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

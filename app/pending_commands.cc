@@ -15,13 +15,4 @@ void RegisterPendingCommand(CLI::App& app, int* exit_code, const std::string& na
   });
 }
 
-void RegisterPendingCommands(CLI::App& app, int* exit_code) {
-  RegisterPendingCommand(app, exit_code, "simulate",
-                         "closed-loop simulation of one controller on the nonlinear plant", "issue 7");
-  RegisterPendingCommand(app, exit_code, "compare",
-                         "all configured controllers on one scenario, metrics and plots", "issue 7");
-  RegisterPendingCommand(app, exit_code, "pipeline",
-                         "trim, linearize, mfd, design and compare in one go", "issue 7");
-}
-
 }  // namespace heliadapt::app

@@ -1,5 +1,6 @@
 #include "design/design.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -337,6 +338,15 @@ DesignOptions ReadDesignOptions(const ConfigNode& node, const linearize::LinearM
     auto& o = options.dynamic_inversion;
     o.tracked_outputs = ReadOutputNames(di.Child("tracked_outputs"), model.outputs);
     o.poles = ReadPerOutputPoles(di.Child("poles"), o.tracked_outputs);
+    if (const auto degrees = di.OptionalChild("relative_degrees")) {
+      o.relative_degrees.assign(o.tracked_outputs.size(), 0);
+      for (const auto& key : degrees->Keys()) {
+        const auto it = std::find(o.tracked_outputs.begin(), o.tracked_outputs.end(), key);
+        if (it == o.tracked_outputs.end()) throw degrees->Error(key, "not a tracked output");
+        o.relative_degrees[static_cast<std::size_t>(it - o.tracked_outputs.begin())] =
+            static_cast<int>(degrees->GetInRange(key, 1, 20, "a relative degree 1..20"));
+      }
+    }
     const std::string problem = o.Validate();
     if (!problem.empty()) throw di.Error("", problem);
   } else {

@@ -14,6 +14,8 @@ namespace heliadapt::design {
 std::string DynamicInversionOptions::Validate() const {
   if (tracked_outputs.empty()) return "dynamic_inversion.tracked_outputs: at least one output";
   if (poles.size() != tracked_outputs.size()) return "dynamic_inversion.poles: one list per tracked output";
+  if (!relative_degrees.empty() && relative_degrees.size() != tracked_outputs.size())
+    return "dynamic_inversion.relative_degrees: one entry per tracked output";
   for (const auto& list : poles)
     for (Eigen::Index k = 0; k < list.size(); ++k)
       if (!(list[k].real() < 0.0)) return "dynamic_inversion.poles: every pole must have a negative real part";
@@ -43,7 +45,23 @@ DynamicInversionDesign DesignDynamicInversion(const linearize::LinearModel& mode
     return design;
   };
   if (p > m) return fail("too_many_outputs", "more tracked outputs than inputs");
-  const OutputStructure structure = AnalyseOutputs(model.A, model.B, design.C_t);
+  OutputStructure structure = AnalyseOutputs(model.A, model.B, design.C_t);
+  bool overridden = false;
+  for (int i = 0; i < p && i < static_cast<int>(options.relative_degrees.size()); ++i) {
+    const int rho = options.relative_degrees[i];
+    if (rho <= 0 || structure.relative_degrees.empty() || rho == structure.relative_degrees[i]) continue;
+    if (rho < structure.relative_degrees[i]) {
+      return fail("relative_degree_too_small", "output " + options.tracked_outputs[i] + " has structural relative degree " +
+                                                   std::to_string(structure.relative_degrees[i]) + "; cannot invert at " +
+                                                   std::to_string(rho));
+    }
+    Eigen::RowVectorXd row = design.C_t.row(i);
+    for (int k = 1; k < rho; ++k) row = row * model.A;
+    structure.relative_degrees[i] = rho;
+    structure.L.row(i) = row * model.B;
+    structure.M.row(i) = row * model.A;
+    overridden = true;
+  }
   design.relative_degrees = structure.relative_degrees;
   if (structure.relative_degrees.empty() || *std::min_element(structure.relative_degrees.begin(), structure.relative_degrees.end()) == 0)
     return fail("output_not_controlled", structure.message);
@@ -82,7 +100,7 @@ DynamicInversionDesign DesignDynamicInversion(const linearize::LinearModel& mode
   design.B_cl = Eigen::MatrixXd::Zero(n + p, p);
   design.B_cl.topRows(n) = model.B * design.K_r;
   design.B_cl.bottomRows(p).setIdentity();
-  if (p == m && structure.ok) {
+  if (p == m && structure.ok && !overridden) {
     const Eigen::VectorXcd zeros = TransmissionZeros(model.A, model.B, design.C_t, structure);
     for (Eigen::Index k = 0; k < zeros.size(); ++k) requested.push_back(zeros[k]);
   }

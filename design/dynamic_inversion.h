@@ -27,6 +27,13 @@ struct DynamicInversionOptions {
   std::vector<std::string> tracked_outputs;      ///< names in the model's outputs, <= inputs
   /// Desired poles per tracked output (rho_i + 1 of them, 1/s), complex in conjugate pairs.
   std::vector<Eigen::VectorXcd> poles;
+  /// Per tracked output: a relative degree to invert at instead of the structural one (0:
+  /// structural). A larger degree neglects the smaller, faster input paths of the lower
+  /// Markov parameters (e.g. collective on u through the thrust tilt, while the pitch cyclic
+  /// acts through the flapping one integration later), the usual engineering DI when L at the
+  /// structural degrees is singular; the closed loop is then checked, not assumed: its
+  /// eigenvalues are reported against the requested poles and an unstable loop fails.
+  std::vector<int> relative_degrees;
   std::string Validate() const;
 };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "sim/measurement.h"
 #include "sim/rk4.h"
 
 namespace heliadapt::sim {
@@ -59,6 +60,10 @@ std::string CheckState(const Eigen::VectorXd& x, const model::Plant& plant, cons
 
 }  // namespace
 
+const SignalLayout& MeasuredLayout(const model::Plant& plant, const SimulationOptions& options) {
+  return options.measure_all_states ? plant.states() : plant.outputs();
+}
+
 SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controller,
                           const CommandSet& commands, const Eigen::VectorXd& x_initial,
                           const SimulationOptions& options) {
@@ -78,12 +83,21 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
   }
   limits.z = plant.states().Find("z");
 
-  const int m = plant.num_inputs(), p = plant.num_outputs();
+  const int m = plant.num_inputs(), p = static_cast<int>(MeasuredLayout(plant, options).size());
+  const int num_outputs = plant.num_outputs();
   const int steps_per_sample = static_cast<int>(std::lround(1.0 / (options.controller_rate_hz * options.plant_step_s)));
   const double dt_control = steps_per_sample * options.plant_step_s;
   const long total_steps = static_cast<long>(std::ceil(options.duration_s / options.plant_step_s - 1e-9));
   const long steps_per_trace = std::max(1L, std::lround(options.trace_interval_s / options.plant_step_s));
-  const auto& indices = plant.output_state_indices();
+  const auto& output_indices = plant.output_state_indices();
+  std::vector<int> measured_indices;
+  if (options.measure_all_states) {
+    for (int i = 0; i < plant.num_states(); ++i) measured_indices.push_back(i);
+  } else {
+    measured_indices = output_indices;
+  }
+  const int e0 = plant.states().Find("e0");
+  const bool euler = e0 >= 0 && plant.states().Find("e3") == e0 + 3;
   const Eigen::VectorXd u_low = plant.InputLowerBounds(), u_high = plant.InputUpperBounds();
 
   SimulationResult result;
@@ -91,7 +105,16 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
   trace.AddColumn("t", "s");
   const SignalLayout& tracked = controller.commanded_outputs();
   for (std::size_t i = 0; i < tracked.size(); ++i) trace.AddColumn(tracked[i].name + "_cmd", tracked[i].unit);
-  for (int i = 0; i < p; ++i) trace.AddColumn(plant.outputs()[i].name, plant.outputs()[i].unit);
+  for (int i = 0; i < num_outputs; ++i) trace.AddColumn(plant.outputs()[i].name, plant.outputs()[i].unit);
+  if (euler) {
+    trace.AddColumn("phi", "rad");
+    trace.AddColumn("theta", "rad");
+    trace.AddColumn("psi", "rad");
+  }
+  const bool reports_tracked = controller.TrackedOutputs().size() == static_cast<Eigen::Index>(tracked.size());
+  if (reports_tracked) {
+    for (std::size_t i = 0; i < tracked.size(); ++i) trace.AddColumn(tracked[i].name + "_out", tracked[i].unit);
+  }
   for (std::size_t i = 0; i < tracked.size(); ++i) trace.AddColumn(tracked[i].name + "_ref", tracked[i].unit);
   for (int i = 0; i < m; ++i) trace.AddColumn(plant.inputs()[i].name, plant.inputs()[i].unit);
   const int dhat_column = static_cast<int>(trace.num_columns());
@@ -105,7 +128,9 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
   std::normal_distribution<double> normal(0.0, 1.0);
   const bool noisy = !options.output_noise_std.empty();
   HELIADAPT_CHECK(!noisy || static_cast<int>(options.output_noise_std.size()) == p,
-                  "output_noise_std needs one entry per plant output");
+                  "output_noise_std needs one entry per measured signal");
+  double psi_previous = 0.0;
+  bool have_psi = false;
 
   Eigen::VectorXd x = x_initial, y(p), command(commands.size()), u = plant.NominalInput();
   Rk4Integrator integrator(plant);
@@ -118,7 +143,21 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
     int c = 0;
     row[c++] = t;
     for (int i = 0; i < command.size(); ++i) row[c++] = command[i];
-    for (int i = 0; i < p; ++i) row[c++] = x[indices[i]];
+    for (int i = 0; i < num_outputs; ++i) row[c++] = x[output_indices[i]];
+    if (euler) {
+      double phi, theta, psi;
+      QuaternionToEuler(x.data() + e0, &phi, &theta, &psi);
+      if (have_psi) psi = UnwrapAngle(psi, psi_previous);
+      have_psi = true;
+      psi_previous = psi;
+      row[c++] = phi;
+      row[c++] = theta;
+      row[c++] = psi;
+    }
+    if (reports_tracked) {
+      const Eigen::VectorXd z = controller.TrackedOutputs();
+      for (std::size_t i = 0; i < tracked.size(); ++i) row[c++] = z[static_cast<Eigen::Index>(i)];
+    }
     const Eigen::VectorXd reference = controller.ReferenceOutputs();
     for (std::size_t i = 0; i < tracked.size(); ++i) {
       row[c++] = static_cast<long>(i) < reference.size() ? reference[i] : std::nan("");
@@ -139,7 +178,7 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
         controller.SetAdaptation(false);
       }
       for (int i = 0; i < p; ++i) {
-        y[i] = x[indices[i]] + (noisy ? options.output_noise_std[i] * normal(generator) : 0.0);
+        y[i] = x[measured_indices[i]] + (noisy ? options.output_noise_std[i] * normal(generator) : 0.0);
       }
       commands.Evaluate(t, &command);
       controller.Update(t, dt_control, y, command, &u);

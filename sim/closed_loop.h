@@ -29,6 +29,9 @@ struct SimulationOptions {
   std::vector<double> output_noise_std;
   unsigned noise_seed = 1;
   bool saturate_inputs = false;        ///< clamp U to the plant's input bounds
+  /// The controller sees every state (the paper's "full state access", tasks 1-2) instead
+  /// of the plant's measured outputs; MeasuredLayout() names what it sees.
+  bool measure_all_states = false;
   // Divergence limits (a state past one stops the run as diverged).
   double max_speed_m_s = 100.0;        ///< |u|, |v|, |w| (by state name)
   double max_rate_rad_s = 20.0;        ///< |p|, |q|, |r|
@@ -38,13 +41,20 @@ struct SimulationOptions {
   std::string Validate() const;
 };
 
+/// What the controller receives: the plant's outputs, or its whole state.
+const SignalLayout& MeasuredLayout(const model::Plant& plant, const SimulationOptions& options);
+
 struct SimulationResult {
   bool diverged = false;
   double divergence_time_s = 0.0;
   std::string divergence_reason;
   Eigen::VectorXd divergence_state;  ///< plant state at divergence
   Eigen::VectorXd final_state;
-  TraceTable trace;                  ///< time, commands, outputs, reference, inputs, d-hat, |Theta|
+  /// t; NAME_cmd per commanded output; every plant output; phi, theta, psi (rad, psi
+  /// unwrapped) when the plant has a quaternion; NAME_out (the controller's tracked outputs,
+  /// when it reports them) and NAME_ref (its reference model); the inputs; d_hat_i; theta_norm;
+  /// adapting.
+  TraceTable trace;
   double sim_time_s = 0.0;           ///< simulated time reached
   double wall_time_s = 0.0;
   long plant_steps = 0;

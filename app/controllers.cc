@@ -1,0 +1,254 @@
+#include "app/controllers.h"
+
+#include <algorithm>
+
+#include "adapt/gains.h"
+#include "adapt/mrac.h"
+#include "core/error.h"
+#include "core/version.h"
+#include "design/gain_file.h"
+#include "sim/measurement.h"
+
+namespace heliadapt::app {
+namespace {
+
+// The design kinds each controller name accepts.
+std::vector<std::string> KindsFor(const std::string& name) {
+  if (name == "lq" || name == "full_state_adaptive") return {"lq"};
+  if (name == "di") return {"dynamic_inversion"};
+  if (name == "adaptive" || name == "fixed_pp") return {"bezout", "fixed_pp"};
+  return {};
+}
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+adapt::PolePlacementOptions ReadPolePlacementOptions(const ConfigNode* node, bool adaptive, double rate_hz) {
+  adapt::PolePlacementOptions o;
+  o.adaptive = adaptive;
+  o.controller_period_s = 1.0 / rate_hz;
+  if (node == nullptr) return o;
+  o.relative_degree = node->Get<int>("relative_degree", o.relative_degree);
+  if (o.relative_degree != 1 && o.relative_degree != 2) throw node->Error("relative_degree", "1 or 2");
+  o.w_a_pole_rad_s = node->GetInRange("w_a_pole", o.w_a_pole_rad_s, 1e-6, 1e4, "a of W_a = 1/(s + a), rad/s");
+  o.adaptation_gain = node->GetInRange("gain", o.adaptation_gain, 0.0, 1e9, "gamma >= 0");
+  const double trim_gain = node->GetInRange("trim_estimate_gain", 1.0, 0.0, 1e9, "scale of the d_hat column, >= 0");
+  o.normalization = node->GetInRange("normalization", o.normalization, 0.0, 1e9, "mu >= 0");
+  o.sigma = node->GetInRange("sigma", o.sigma, 0.0, 1e6, "sigma-modification, 1/s, >= 0");
+  o.sigma_toward = node->GetChoice("sigma_toward", {"initial", "zero"}, o.sigma_toward);
+  o.projection_bound = node->GetInRange("projection_bound", o.projection_bound, 0.0,
+                                        std::numeric_limits<double>::infinity(), "a norm bound >= 0");
+  o.adapt_trim_estimate = node->Get<bool>("adapt_trim_estimate", o.adapt_trim_estimate);
+  o.stop_time_s = node->GetInRange("stop_time", o.stop_time_s, 0.0, std::numeric_limits<double>::infinity(), "s");
+  o.stop_error_threshold = node->GetInRange("stop_error_threshold", o.stop_error_threshold, 0.0, 1e9, ">= 0");
+  o.stop_error_hold_s = node->GetInRange("stop_error_hold", o.stop_error_hold_s, 0.0, 1e9, "s");
+  if (trim_gain != 1.0) o.column_gains = Eigen::VectorXd::Constant(1, trim_gain);  // expanded in Build
+  return o;
+}
+
+adapt::FullStateOptions ReadFullStateOptions(const ConfigNode* node, bool adaptive, double rate_hz) {
+  adapt::FullStateOptions o;
+  o.adaptive = adaptive;
+  o.controller_period_s = 1.0 / rate_hz;
+  if (node == nullptr) return o;
+  o.gamma_K = node->GetInRange("gamma_K", o.gamma_K, 0.0, 1e9, "gamma_1 of eq. 45, >= 0");
+  o.gamma_Q = node->GetInRange("gamma_Q", o.gamma_Q, 0.0, 1e9, "gamma_2 of eq. 46, >= 0");
+  o.gamma_d = node->GetInRange("gamma_d", o.gamma_d, 0.0, 1e9, "gamma_3 of eq. 47, >= 0");
+  o.sigma_K = node->GetInRange("sigma_K", o.sigma_K, 0.0, 1e6, "leakage, 1/s");
+  o.sigma_Q = node->GetInRange("sigma_Q", o.sigma_Q, 0.0, 1e6, "leakage, 1/s");
+  o.sigma_d = node->GetInRange("sigma_d", o.sigma_d, 0.0, 1e6, "leakage, 1/s");
+  o.adapt_trim_estimate = node->Get<bool>("adapt_trim_estimate", o.adapt_trim_estimate);
+  o.stop_time_s = node->GetInRange("stop_time", o.stop_time_s, 0.0, std::numeric_limits<double>::infinity(), "s");
+  const double q_e = node->GetInRange("lyapunov_weight", 1.0, 1e-12, 1e12, "Q_e = weight * I, > 0");
+  if (q_e != 1.0) o.Q_e = Eigen::MatrixXd::Identity(1, 1) * q_e;  // expanded in Build
+  return o;
+}
+
+// Plant input index of each model input.
+std::vector<int> InputIndices(const SignalLayout& model_inputs, const model::Plant& plant) {
+  std::vector<int> indices;
+  for (std::size_t i = 0; i < model_inputs.size(); ++i) indices.push_back(plant.inputs().IndexOf(model_inputs[i].name));
+  return indices;
+}
+
+const design::GainMatrix& Need(const design::GainPoint& point, const std::string& name) {
+  const design::GainMatrix* found = point.Find(name);
+  HELIADAPT_CHECK(found != nullptr, "design point lacks matrix " + name);
+  return *found;
+}
+
+}  // namespace
+
+const std::vector<std::string>& KnownControllerNames() {
+  static const std::vector<std::string> names = {"adaptive",  "full_state_adaptive", "lq",       "di",
+                                                 "fixed_pp",  "cascade",             "mit_mrac", "spr_mrac",
+                                                 "modified_mrac"};
+  return names;
+}
+
+ControllerSpec ReadControllerSpec(const std::string& name, const ConfigNode& node, const ControllerContext& context) {
+  const auto& known = KnownControllerNames();
+  if (std::find(known.begin(), known.end(), name) == known.end()) {
+    throw node.Error("", "unknown controller '" + name + "' (known: " + Join(known) + ")");
+  }
+  ControllerSpec spec{name, node, std::nullopt, {}, {}, ""};
+  const double rate = context.controller_rate_hz;
+  if (adapt::IsQuadAltitudeController(name)) {
+    if (context.design_plant->kind() != "quadrotor") throw node.Error("", "'" + name + "' is a quadrotor altitude law");
+    adapt::ReadQuadAltitudeOptions(name, &node, rate);
+    return spec;
+  }
+  const ConfigNode design_node = node.Child("design");
+  const linearize::LinearModel& model = context.operating->linear.model;
+  spec.design = design::ReadDesignOptions(design_node, model);
+  const auto kinds = KindsFor(name);
+  if (std::find(kinds.begin(), kinds.end(), spec.design->kind) == kinds.end()) {
+    throw design_node.Error("kind", "controller '" + name + "' needs a design of kind " + Join(kinds));
+  }
+  spec.design->bezout.mfd = context.mfd_options;
+  spec.design->bezout.postcompensator = context.postcompensator;
+  spec.gain_file = design_node.Get<std::string>("gain_file", "gains_" + name + ".json");
+  const auto adaptation = node.OptionalChild("adaptation");
+  const bool adaptive = name == "adaptive" || name == "full_state_adaptive";
+  if (adaptation && !adaptive) throw node.Error("adaptation", "'" + name + "' is a fixed controller");
+  const ConfigNode* a = adaptation ? &*adaptation : nullptr;
+  if (name == "adaptive" || name == "fixed_pp") spec.pole_placement = ReadPolePlacementOptions(a, adaptive, rate);
+  if (name == "lq" || name == "full_state_adaptive") spec.full_state = ReadFullStateOptions(a, adaptive, rate);
+  if ((name == "lq" || name == "full_state_adaptive" || name == "di")) {
+    const auto& tracked = spec.design->kind == "lq" ? spec.design->lq.tracked_outputs
+                                                    : spec.design->dynamic_inversion.tracked_outputs;
+    if (tracked.empty()) throw design_node.Error(spec.design->kind, "simulations need tracked_outputs (the commanded outputs)");
+  }
+  if ((name == "adaptive" || name == "fixed_pp") && context.postcompensator.size() == 0 &&
+      model.num_outputs() != model.num_inputs()) {
+    throw node.Error("design", "pole placement needs a square plant: give mfd.postcompensator");
+  }
+  return spec;
+}
+
+BuiltController BuildController(const ControllerSpec& spec, const ControllerContext& context,
+                                const std::filesystem::path& out_dir, const nlohmann::json& resolved_config) {
+  BuiltController built;
+  built.name = spec.name;
+  const model::Plant& plant = *context.design_plant;
+  const OperatingModel& at = *context.operating;
+  if (!spec.design) {
+    built.controller = adapt::MakeQuadAltitudeController(spec.name, spec.node, plant, at.x0, at.u0, context.controller_rate_hz);
+    built.ok = true;
+    built.summary = spec.name + ": seed 000 altitude law around the nominal hover";
+    return built;
+  }
+  const linearize::LinearModel& model = at.linear.model;
+  design::PointDesign d = design::DesignPoint(model, *spec.design);
+  built.design_report = d.report;
+  built.summary = d.summary;
+  if (!d.ok) {
+    built.failure = d.failure;
+    built.message = d.message;
+    return built;
+  }
+  design::GainFile file;
+  file.kind = spec.design->kind;
+  file.heliadapt_version = kVersion;
+  file.model = {{"kind", plant.kind()}, {"provenance", plant.ProvenanceJson()}};
+  file.design_options = {{"controller", spec.name},
+                         {"design", resolved_config["controllers"][spec.name].value("design", nlohmann::json::object())},
+                         {"linearize", resolved_config.value("linearize", nlohmann::json::object())},
+                         {"mfd", resolved_config.value("mfd", nlohmann::json::object())}};
+  file.controller = d.controller;
+  file.points.push_back(d.point);
+  built.gain_file = out_dir / spec.gain_file;
+  design::WriteGainFile(built.gain_file, file);
+
+  const int n = model.num_states();
+  const std::vector<int> input_indices = InputIndices(model.inputs, plant);
+  sim::DesignMeasurementSpec measurement;
+  measurement.plant_outputs = context.measured;
+  measurement.design_states = model.states;
+  measurement.xi0 = model.x0;
+  std::unique_ptr<adapt::Controller> inner;
+  const std::string label = built.gain_file.string();
+  if (spec.name == "adaptive" || spec.name == "fixed_pp") {
+    adapt::PolePlacementGains gains = adapt::PolePlacementGainsFromGainPoint(file, file.points.front(), label);
+    gains.y0 = model.C * model.x0;
+    gains.u0 = at.u0;
+    gains.input_indices = input_indices;
+    const Eigen::MatrixXd T = context.postcompensator.size()
+                                  ? context.postcompensator
+                                  : Eigen::MatrixXd::Identity(model.num_outputs(), model.num_outputs());
+    std::vector<SignalInfo> tracked;
+    for (Eigen::Index i = 0; i < T.rows(); ++i) {
+      const std::string name = i < static_cast<Eigen::Index>(context.postcompensator_names.size())
+                                   ? context.postcompensator_names[i]
+                                   : model.outputs[i].name;
+      const int single = model.outputs.Find(name);
+      tracked.push_back({name, single >= 0 ? model.outputs[single].unit : "mixed", "tracked output z (eq. 32)"});
+    }
+    adapt::PolePlacementOptions options = spec.pole_placement;
+    if (options.column_gains.size() == 1) {
+      const double trim_gain = options.column_gains[0];
+      options.column_gains = Eigen::VectorXd::Ones(1 + 2 * gains.num_channels() * gains.nu);
+      options.column_gains[0] = trim_gain;
+    }
+    inner = std::make_unique<adapt::PolePlacementController>(gains, options, SignalLayout(tracked),
+                                                             model.num_outputs(), plant.num_inputs());
+    measurement.C_d = model.C;
+    measurement.tracked = SignalLayout(tracked);
+    measurement.M_t = T;
+  } else {
+    const std::vector<std::string>& tracked_names = spec.design->kind == "lq"
+                                                        ? spec.design->lq.tracked_outputs
+                                                        : spec.design->dynamic_inversion.tracked_outputs;
+    std::vector<int> rows;
+    for (const auto& name : tracked_names) rows.push_back(model.outputs.IndexOf(name));
+    const SignalLayout tracked = model.outputs.Subset(rows);
+    Eigen::MatrixXd C_t(static_cast<Eigen::Index>(rows.size()), n);
+    for (std::size_t i = 0; i < rows.size(); ++i) C_t.row(static_cast<Eigen::Index>(i)) = model.C.row(rows[i]);
+    std::vector<int> identity(n);
+    for (int i = 0; i < n; ++i) identity[i] = i;
+    const design::GainPoint& point = file.points.front();
+    if (spec.design->kind == "lq") {
+      adapt::FullStateGains gains;
+      gains.K = Need(point, "K").values;
+      gains.Q = Need(point, "Q").values;
+      gains.A_m = Need(point, "A_m").values;
+      gains.B_m = Need(point, "B_m").values;
+      gains.N_r = Need(point, "N_r").values;
+      gains.C_t = C_t;
+      gains.state_output_indices = identity;
+      gains.input_indices = input_indices;
+      gains.x0 = model.x0;
+      gains.u0 = at.u0;
+      adapt::FullStateOptions options = spec.full_state;
+      if (options.Q_e.size() == 1) options.Q_e = Eigen::MatrixXd::Identity(n, n) * options.Q_e(0, 0);
+      inner = std::make_unique<adapt::FullStateController>(gains, options, tracked, n, plant.num_inputs());
+    } else {
+      adapt::DynamicInversionGains gains;
+      gains.K_x = Need(point, "K_x").values;
+      gains.K_i = Need(point, "K_i").values;
+      gains.K_r = Need(point, "K_r").values;
+      gains.C_t = Need(point, "C_t").values;
+      gains.state_output_indices = identity;
+      gains.input_indices = input_indices;
+      gains.x0 = model.x0;
+      gains.u0 = at.u0;
+      inner = std::make_unique<adapt::DynamicInversionController>(gains, 1.0 / context.controller_rate_hz, tracked, n,
+                                                                  plant.num_inputs());
+    }
+    measurement.C_d = Eigen::MatrixXd::Identity(n, n);
+    measurement.tracked = tracked;
+    measurement.M_t = C_t;
+  }
+  try {
+    built.controller = std::make_unique<sim::DesignCoordinatesController>(std::move(inner), measurement);
+  } catch (const InputError& error) {
+    throw spec.node.Error("", error.problem());
+  }
+  built.ok = true;
+  return built;
+}
+
+}  // namespace heliadapt::app
