@@ -56,8 +56,4 @@ void RegisterLinearizeCommand(CLI::App& app, int* exit_code);
 void RegisterMfdCommand(CLI::App& app, int* exit_code);
 void RegisterDesignCommand(CLI::App& app, int* exit_code);
 void RegisterScenarioCommands(CLI::App& app, int* exit_code);
-/// A command whose stage is not built yet: keeps the contract and exits 1 naming `issue`.
-void RegisterPendingCommand(CLI::App& app, int* exit_code, const std::string& name,
-                            const std::string& help, const std::string& issue);
-
 }  // namespace heliadapt::app
