@@ -51,7 +51,8 @@ struct Outcome {
   double overshoot_pct = 0.0;
   double theta_final = 1.0;
   double theta_max = 1.0;
-  sim::OutputMetrics climb;  // sim/metrics.h on z (climb only)
+  double reference_gap_m = 0.0;  // max |z_ref - z| (MRAC: the ideal loop of ReferenceOutputs())
+  sim::OutputMetrics climb;      // sim/metrics.h on z (climb only)
 };
 
 // The seed's mass-step figures: from the step (t = 0) on, drop = 1.5 - lowest;
@@ -60,7 +61,7 @@ struct Outcome {
 // Climb: rise = first time at 95 % of the climb after the step, settle = last time outside
 // +-5 % of the climb, overshoot in % of the climb (the seed's definitions, section 4.3 table).
 Outcome RunScenario(const std::string& law, const Scenario& scenario,
-                    QuadAltitudeOptions* custom = nullptr) {
+                    QuadAltitudeOptions* custom = nullptr, double rate_hz = 200.0) {
   const auto nominal = Mambo(1.0);
   const auto plant = Mambo(scenario.mass_scale);
   const Eigen::VectorXd x0 = nominal->NominalState(), u0 = nominal->NominalInput();
@@ -68,7 +69,7 @@ Outcome RunScenario(const std::string& law, const Scenario& scenario,
   if (custom != nullptr) {
     controller = std::make_unique<QuadAltitudeController>(*custom, *plant, x0, u0);
   } else {
-    controller = MakeQuadAltitudeController(law, nullptr, *plant, x0, u0, 200.0);
+    controller = MakeQuadAltitudeController(law, nullptr, *plant, x0, u0, rate_hz);
   }
   sim::CommandSignal z;
   z.name = "z";
@@ -77,7 +78,7 @@ Outcome RunScenario(const std::string& law, const Scenario& scenario,
   const sim::CommandSet commands({z});
   sim::SimulationOptions options;
   options.duration_s = scenario.duration_s;
-  options.controller_rate_hz = 200.0;
+  options.controller_rate_hz = custom != nullptr ? custom->controller_rate_hz : rate_hz;
   options.plant_step_s = 1e-3;
   options.trace_interval_s = 0.005;
   const sim::SimulationResult result = sim::Simulate(*plant, *controller, commands, x0, options);
@@ -121,8 +122,12 @@ Outcome RunScenario(const std::string& law, const Scenario& scenario,
   out.overshoot_pct = std::max(0.0, 100.0 * (peak - target_m) / size);
   out.theta_final = controller->ParameterNorm();
   const int theta_col = trace.Find("theta_norm");
-  for (std::size_t i = 0; i < n; ++i)
+  const int ref_col = trace.Find("z_ref");
+  for (std::size_t i = 0; i < n; ++i) {
     out.theta_max = std::max(out.theta_max, trace.at(i, theta_col));
+    const double gap = std::abs(trace.at(i, ref_col) - trace.at(i, z_col));
+    if (!std::isnan(gap)) out.reference_gap_m = std::max(out.reference_gap_m, gap);
+  }
   if (scenario.climb_to_m > 0.0) {
     out.climb =
         sim::ComputeOutputMetrics(trace, z_col, cmd_col, z.StepTimes(), 0.0, scenario.duration_s);
@@ -271,6 +276,50 @@ TEST(MracTest, ModifiedMracErrorGainSensitivityAtOnePointFiveMass) {
     EXPECT_FALSE(out.diverged) << factor;
     EXPECT_GT(out.lowest_m, previous) << factor;
     previous = out.lowest_m;
+  }
+}
+
+TEST(MracTest, ReferenceModelAndGammaVariantsAtOnePointFiveMass) {
+  // Seed 5.1.2: 1.472 m with G1, 1.469 m with the second model ("no major difference").
+  for (const char* reference : {"g1", "g2", "gs"}) {
+    QuadAltitudeOptions o = ReadQuadAltitudeOptions("modified_mrac", nullptr, 200.0);
+    o.reference_model_name = reference;
+    o.reference = SeedReferenceModel(reference);
+    const Outcome out = RunScenario("modified_mrac", {1.5}, &o);
+    Print(std::string("ref ") + reference, "modified_mrac", out);
+    EXPECT_LT(out.final_error_m, 0.02) << reference;
+  }
+  for (double gamma : {7.0, 20.0, 70.0}) {
+    for (const char* law : {"mit_mrac", "modified_mrac"}) {
+      QuadAltitudeOptions o = ReadQuadAltitudeOptions(law, nullptr, 200.0);
+      o.gamma_s_m2 = gamma;
+      const Outcome out = RunScenario(law, {1.5}, &o);
+      Print("gamma " + std::to_string(gamma).substr(0, 4), law, out);
+      EXPECT_FALSE(out.diverged) << law << " gamma " << gamma;
+    }
+  }
+}
+
+TEST(MracTest, FasterUpdateRateKeepsTheSeedsLoopRates) {
+  // At 1 kHz the attitude PD runs every call, the speed loop every 5th, the altitude loop every
+  // 25th: the altitude response barely changes against 200 Hz.
+  for (const std::string& law : {std::string("cascade"), std::string("modified_mrac")}) {
+    const Outcome slow = RunScenario(law, {1.5}, nullptr, 200.0);
+    const Outcome fast = RunScenario(law, {1.5}, nullptr, 1000.0);
+    Print("1 kHz", law, fast);
+    EXPECT_NEAR(fast.lowest_m, slow.lowest_m, 0.003) << law;
+    EXPECT_LT(fast.final_error_m, 0.02) << law;
+  }
+}
+
+TEST(MracTest, IdealLoopReferenceFollowsTheClimb) {
+  Scenario climb;
+  climb.climb_to_m = 1.9;
+  for (const char* law : {"mit_mrac", "spr_mrac", "modified_mrac"}) {
+    const Outcome o = RunScenario(law, climb);
+    std::printf("%-14s climb: max |z_ref - z| %.4f m\n", law, o.reference_gap_m);
+    EXPECT_GT(o.reference_gap_m, 0.0) << law;  // the reference is traced
+    EXPECT_LT(o.reference_gap_m, 0.05) << law;
   }
 }
 
