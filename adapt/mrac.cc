@@ -335,6 +335,12 @@ bool IsQuadAltitudeController(const std::string& name) {
 QuadAltitudeOptions ReadQuadAltitudeOptions(const std::string& name, const ConfigNode* node,
                                             double controller_rate_hz) {
   HELIADAPT_CHECK(IsQuadAltitudeController(name), "not a seed-000 altitude controller: " + name);
+  if (node != nullptr && !node->IsMap()) {
+    // An empty section (`cascade:`) is YAML null: every default. Anything else is an error.
+    if (node->IsScalar() || node->IsSequence())
+      throw node->Error("", "expected a map of controller options");
+    node = nullptr;
+  }
   QuadAltitudeOptions o;
   o.law = name == "cascade"    ? QuadAltitudeLaw::kCascade
           : name == "mit_mrac" ? QuadAltitudeLaw::kMit

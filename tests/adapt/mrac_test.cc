@@ -427,6 +427,11 @@ TEST(MracTest, FactoryReadsTheControllerSectionStrictly) {
     EXPECT_EQ(o.reference.b, 20.0);
     EXPECT_EQ(o.gamma_s_m2, 7.0);
   }
+  {
+    const ConfigNode root = ConfigNode::Parse("spr_mrac: 3\n", "t.yaml");
+    const ConfigNode scalar = root.Child("spr_mrac");
+    EXPECT_THROW(ReadQuadAltitudeOptions("spr_mrac", &scalar, 200.0), InputError);
+  }
   EXPECT_EQ(ReadQuadAltitudeOptions("spr_mrac", nullptr, 200.0).gamma_s_m2, 4.0);
   EXPECT_THROW(ReadQuadAltitudeOptions("cascade", nullptr, 190.0),
                InputError);  // not a multiple of 200 Hz
