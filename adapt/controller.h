@@ -40,6 +40,9 @@ class Controller {
 
   /// Turns adaptation on or off (no-op for fixed controllers).
   virtual void SetAdaptation(bool /*enabled*/) {}
+  /// Scales the adaptation rates by `weight` in [0, 1] (a gain-scheduled controller adapts
+  /// each operating point's parameters in proportion to its blend weight). No-op by default.
+  virtual void SetAdaptationWeight(double /*weight*/) {}
   virtual bool adaptive() const { return false; }
   /// Signals for traces: reference-model outputs (same order as commanded_outputs), d-hat,
   /// parameter norm. Empty when the controller has none.

@@ -126,11 +126,13 @@ void FullStateController::Update(double t_s, double dt_s, const Eigen::VectorXd&
       scratch_m_.noalias() = Q_.transpose() * u_p_;
       dQ_.noalias() = qs_ * scratch_m_.transpose();
       if (options_.sigma_Q > 0.0) dQ_ += options_.sigma_Q * (Q_ - gains_.Q);
-      Q_ -= (dt_s * options_.gamma_Q) * dQ_;
+      Q_ -= (dt_s * options_.gamma_Q * adaptation_weight_) * dQ_;
     }
-    K_ -= (dt_s * options_.gamma_K) * dK_;
+    K_ -= (dt_s * options_.gamma_K * adaptation_weight_) * dK_;
     // Eq. 47.
-    if (options_.adapt_trim_estimate) d_hat_ -= (dt_s * options_.gamma_d) * (s_ + options_.sigma_d * d_hat_);
+    if (options_.adapt_trim_estimate) {
+      d_hat_ -= (dt_s * options_.gamma_d * adaptation_weight_) * (s_ + options_.sigma_d * d_hat_);
+    }
   }
   // Reference model over the period (ZOH on r_m).
   scratch_n_.noalias() = Phi_m_ * x_m_;

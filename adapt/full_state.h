@@ -58,6 +58,7 @@ class FullStateController : public Controller {
   void Update(double t_s, double dt_s, const Eigen::VectorXd& y, const Eigen::VectorXd& command,
               Eigen::VectorXd* u) override;
   void SetAdaptation(bool enabled) override { adaptation_enabled_ = enabled; }
+  void SetAdaptationWeight(double weight) override { adaptation_weight_ = weight; }
   bool adaptive() const override { return options_.adaptive; }
   bool adapting() const { return options_.adaptive && adaptation_enabled_ && !auto_stopped_; }
   Eigen::VectorXd ReferenceOutputs() const override;  ///< C_t (x_m + x0)
@@ -81,7 +82,7 @@ class FullStateController : public Controller {
   Eigen::MatrixXd K_, Q_, PB_, Phi_m_, Gamma_m_;
   LyapunovSolution lyapunov_;
   Eigen::VectorXd d_hat_;
-  double period_s_ = 0.0;
+  double period_s_ = 0.0, adaptation_weight_ = 1.0;
   bool adaptation_enabled_ = true, auto_stopped_ = false;
   // Work vectors.
   Eigen::VectorXd x_p_, x_m_, e_, r_m_, u_n_, u_p_, s_, qs_, scratch_n_, scratch_m_;

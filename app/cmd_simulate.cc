@@ -34,19 +34,19 @@ void RegisterScenarioCommand(CLI::App& app, int* exit_code, const std::string& n
       std::ostringstream summary;
       if (name == "pipeline") {
         // The earlier stages' reports, each in the format its own command writes.
-        const linearize::LinearModel& model = setup.operating.linear.model;
+        const linearize::LinearModel& model = setup.operating().linear.model;
         if (setup.sections.trim) {
           nlohmann::json trim = MakeReport("trim");
           trim["config"] = config.Resolved();
-          trim.update(setup.operating.trim_report);
+          trim.update(setup.operating().trim_report);
           WriteReport(context.out_dir, trim);
         }
         nlohmann::json lin = MakeReport("linearize");
         lin["config"] = config.Resolved();
-        lin.update(linearize::LinearizeResultToJson(setup.operating.linear, *setup.design_plant, setup.operating.x0,
-                                                    setup.operating.u0));
+        lin.update(linearize::LinearizeResultToJson(setup.operating().linear, *setup.design_plant, setup.operating().x0,
+                                                    setup.operating().u0));
         WriteReport(context.out_dir, lin);
-        summary << setup.operating.linear.summary.BriefReport() << "\n";
+        summary << setup.operating().linear.summary.BriefReport() << "\n";
         if (setup.context.postcompensator.size()) {
           const mfd::MfdAnalysis analysis =
               mfd::AnalyzeLinearModel(model, setup.context.postcompensator, setup.context.mfd_options);

@@ -4,6 +4,7 @@
 
 #include "adapt/gains.h"
 #include "adapt/mrac.h"
+#include "adapt/scheduled.h"
 #include "core/error.h"
 #include "core/version.h"
 #include "design/gain_file.h"
@@ -129,40 +130,11 @@ ControllerSpec ReadControllerSpec(const std::string& name, const ConfigNode& nod
   return spec;
 }
 
-BuiltController BuildController(const ControllerSpec& spec, const ControllerContext& context,
-                                const std::filesystem::path& out_dir, const nlohmann::json& resolved_config) {
-  BuiltController built;
-  built.name = spec.name;
+std::unique_ptr<adapt::Controller> MakePointController(const ControllerSpec& spec, const ControllerContext& context,
+                                                       const OperatingModel& at, const design::GainFile& file,
+                                                       const design::GainPoint& point, const std::string& label) {
   const model::Plant& plant = *context.design_plant;
-  const OperatingModel& at = *context.operating;
-  if (!spec.design) {
-    built.controller = adapt::MakeQuadAltitudeController(spec.name, spec.node, plant, at.x0, at.u0, context.controller_rate_hz);
-    built.ok = true;
-    built.summary = spec.name + ": seed 000 altitude law around the nominal hover";
-    return built;
-  }
   const linearize::LinearModel& model = at.linear.model;
-  design::PointDesign d = design::DesignPoint(model, *spec.design);
-  built.design_report = d.report;
-  built.summary = d.summary;
-  if (!d.ok) {
-    built.failure = d.failure;
-    built.message = d.message;
-    return built;
-  }
-  design::GainFile file;
-  file.kind = spec.design->kind;
-  file.heliadapt_version = kVersion;
-  file.model = {{"kind", plant.kind()}, {"provenance", plant.ProvenanceJson()}};
-  file.design_options = {{"controller", spec.name},
-                         {"design", resolved_config["controllers"][spec.name].value("design", nlohmann::json::object())},
-                         {"linearize", resolved_config.value("linearize", nlohmann::json::object())},
-                         {"mfd", resolved_config.value("mfd", nlohmann::json::object())}};
-  file.controller = d.controller;
-  file.points.push_back(d.point);
-  built.gain_file = out_dir / spec.gain_file;
-  design::WriteGainFile(built.gain_file, file);
-
   const int n = model.num_states();
   const std::vector<int> input_indices = InputIndices(model.inputs, plant);
   sim::DesignMeasurementSpec measurement;
@@ -170,9 +142,8 @@ BuiltController BuildController(const ControllerSpec& spec, const ControllerCont
   measurement.design_states = model.states;
   measurement.xi0 = model.x0;
   std::unique_ptr<adapt::Controller> inner;
-  const std::string label = built.gain_file.string();
   if (spec.name == "adaptive" || spec.name == "fixed_pp") {
-    adapt::PolePlacementGains gains = adapt::PolePlacementGainsFromGainPoint(file, file.points.front(), label);
+    adapt::PolePlacementGains gains = adapt::PolePlacementGainsFromGainPoint(file, point, label);
     gains.y0 = model.C * model.x0;
     gains.u0 = at.u0;
     gains.input_indices = input_indices;
@@ -209,7 +180,6 @@ BuiltController BuildController(const ControllerSpec& spec, const ControllerCont
     for (std::size_t i = 0; i < rows.size(); ++i) C_t.row(static_cast<Eigen::Index>(i)) = model.C.row(rows[i]);
     std::vector<int> identity(n);
     for (int i = 0; i < n; ++i) identity[i] = i;
-    const design::GainPoint& point = file.points.front();
     if (spec.design->kind == "lq") {
       adapt::FullStateGains gains;
       gains.K = Need(point, "K").values;
@@ -243,9 +213,70 @@ BuiltController BuildController(const ControllerSpec& spec, const ControllerCont
     measurement.M_t = C_t;
   }
   try {
-    built.controller = std::make_unique<sim::DesignCoordinatesController>(std::move(inner), measurement);
+    return std::make_unique<sim::DesignCoordinatesController>(std::move(inner), measurement);
   } catch (const InputError& error) {
     throw spec.node.Error("", error.problem());
+  }
+}
+
+BuiltController BuildController(const ControllerSpec& spec, const ControllerContext& context,
+                                const std::filesystem::path& out_dir, const nlohmann::json& resolved_config) {
+  BuiltController built;
+  built.name = spec.name;
+  const model::Plant& plant = *context.design_plant;
+  const OperatingModel& at = *context.operating;
+  if (!spec.design) {
+    built.controller = adapt::MakeQuadAltitudeController(spec.name, spec.node, plant, at.x0, at.u0, context.controller_rate_hz);
+    built.ok = true;
+    built.summary = spec.name + ": seed 000 altitude law around the nominal hover";
+    return built;
+  }
+  design::GainFile file;
+  file.kind = spec.design->kind;
+  file.heliadapt_version = kVersion;
+  file.model = {{"kind", plant.kind()}, {"provenance", plant.ProvenanceJson()}};
+  file.design_options = {{"controller", spec.name},
+                         {"design", resolved_config["controllers"][spec.name].value("design", nlohmann::json::object())},
+                         {"linearize", resolved_config.value("linearize", nlohmann::json::object())},
+                         {"mfd", resolved_config.value("mfd", nlohmann::json::object())}};
+  const bool scheduled = context.points.size() > 1;
+  if (scheduled) file.schedule = design::GainSchedule{"point_index", "1", "linear"};
+  nlohmann::json point_reports = nlohmann::json::array();
+  for (std::size_t k = 0; k < context.points.size(); ++k) {
+    design::PointDesign d = design::DesignPoint(context.points[k]->linear.model, *spec.design);
+    if (scheduled) d.point.schedule_value = static_cast<double>(k), d.report["schedule_value"] = static_cast<double>(k);
+    point_reports.push_back(d.report);
+    if (k == 0) built.summary = d.summary, file.controller = d.controller;
+    if (!d.ok) {
+      built.design_report = scheduled ? nlohmann::json{{"points", point_reports}} : d.report;
+      built.failure = d.failure;
+      built.message = (scheduled ? "point " + std::to_string(k) + ": " : std::string()) + d.message;
+      return built;
+    }
+    file.points.push_back(d.point);
+  }
+  built.design_report = scheduled ? nlohmann::json{{"points", point_reports}} : point_reports.front();
+  built.gain_file = out_dir / spec.gain_file;
+  design::WriteGainFile(built.gain_file, file);
+  const std::string label = built.gain_file.string();
+  if (!scheduled) {
+    built.controller = MakePointController(spec, context, at, file, file.points.front(), label);
+  } else {
+    std::vector<std::unique_ptr<adapt::Controller>> points;
+    std::vector<Eigen::VectorXd> anchors;
+    for (std::size_t k = 0; k < context.points.size(); ++k) {
+      points.push_back(MakePointController(spec, context, *context.points[k], file, file.points[k], label));
+      anchors.push_back(points.back()->TrackedOutputs());
+    }
+    const SignalLayout& tracked = points.front()->commanded_outputs();
+    std::vector<bool> entries;
+    for (std::size_t i = 0; i < tracked.size(); ++i) {
+      entries.push_back(std::find(context.scheduling_outputs.begin(), context.scheduling_outputs.end(), tracked[i].name) !=
+                        context.scheduling_outputs.end());
+    }
+    if (std::find(entries.begin(), entries.end(), true) == entries.end()) entries.assign(entries.size(), true);
+    built.controller = std::make_unique<adapt::ScheduledController>(std::move(points), std::move(anchors), entries,
+                                                                    context.schedule_periodic);
   }
   built.ok = true;
   return built;

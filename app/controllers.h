@@ -50,7 +50,12 @@ struct ControllerSpec {
 /// What the controllers are designed and run with.
 struct ControllerContext {
   const model::Plant* design_plant = nullptr;  ///< the design model (trim, linearize)
-  const OperatingModel* operating = nullptr;   ///< the design point
+  const OperatingModel* operating = nullptr;   ///< the design point (the first of a schedule)
+  /// Every design point: one, or a trim schedule's points (then each controller is a
+  /// gain-scheduled blend, adapt/scheduled.h).
+  std::vector<const OperatingModel*> points;
+  bool schedule_periodic = false;              ///< the schedule closes on itself (a circle)
+  std::vector<std::string> scheduling_outputs; ///< commanded outputs that define the schedule
   std::vector<std::string> postcompensator_names;  ///< names of the rows of T (mfd section)
   Eigen::MatrixXd postcompensator;             ///< T over the linear model's outputs (may be empty)
   mfd::MfdOptions mfd_options;

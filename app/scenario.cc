@@ -195,23 +195,31 @@ ScenarioSetup ReadScenarioSetup(const ConfigNode& config, const std::string& onl
     throw config.Error("plant", "must be the same kind of model as `model:` with the same servos setting");
   }
   setup.scenario = ReadScenario(config);
-  setup.sections = ReadSections(config, false);
+  setup.sections = ReadSections(config, true);
   if (setup.sections.trim) trim::ReadTrimSetup(*setup.sections.trim, *setup.design_plant);
   if (setup.sections.operating_point) linearize::ReadOperatingPoint(*setup.sections.operating_point, *setup.design_plant);
-  setup.operating = LinearModelAt(*setup.design_plant, setup.sections, config);
-  if (setup.sections.trim) report["trim"] = setup.operating.trim_report;
-  if (!setup.operating.ok) throw NumericalFailure(setup.operating.failure, setup.operating.message);
+  nlohmann::json trim_report;
+  setup.operating_points = LinearModels(*setup.design_plant, setup.sections, config, &trim_report);
+  if (setup.sections.trim) report["trim"] = trim_report;
+  for (const OperatingModel& at : setup.operating_points) {
+    if (!at.ok) throw NumericalFailure(at.failure, at.message);
+  }
 
   ControllerContext& context = setup.context;
   context.design_plant = setup.design_plant.get();
-  context.operating = &setup.operating;
+  context.operating = &setup.operating();
+  for (const OperatingModel& at : setup.operating_points) context.points.push_back(&at);
+  if (setup.sections.trim && context.points.size() > 1) {
+    const ConfigNode trim_node = *setup.sections.trim;
+    context.schedule_periodic = trim_node.Has("schedule") && trim_node.Child("schedule").Has("circle");
+  }
   context.controller_rate_hz = setup.scenario.options.controller_rate_hz;
   context.measured = sim::MeasuredLayout(*setup.sim_plant, setup.scenario.options);
   if (const auto mfd_node = config.OptionalChild("mfd")) {
     context.mfd_options = ReadMfdOptions(*mfd_node);
     if (const auto post = mfd_node->OptionalChild("postcompensator")) {
       const auto rows = ReadPostcompensatorRows(*post);
-      context.postcompensator = PostcompensatorMatrix(rows, setup.operating.linear.model.outputs);
+      context.postcompensator = PostcompensatorMatrix(rows, setup.operating().linear.model.outputs);
       for (const auto& row : rows) context.postcompensator_names.push_back(row.name);
     }
     if (const auto box = mfd_node->OptionalChild("uncertainty_box")) ReadUncertaintyBox(*box);  // `heliadapt mfd`
@@ -258,13 +266,14 @@ ScenarioSetup ReadScenarioSetup(const ConfigNode& config, const std::string& onl
     std::vector<SignalInfo> layout;
     for (const auto& key : setup.scenario.commands_node->Keys()) {
       std::string unit = "1";
-      const int index = setup.operating.linear.model.outputs.Find(key);
-      if (index >= 0) unit = setup.operating.linear.model.outputs[index].unit;
+      const int index = setup.operating().linear.model.outputs.Find(key);
+      if (index >= 0) unit = setup.operating().linear.model.outputs[index].unit;
       if (key == "z") unit = "m";
       layout.push_back({key, unit, ""});
     }
     const sim::CommandSet set = sim::ReadCommands(*setup.scenario.commands_node, SignalLayout(layout));
     for (int i = 0; i < set.size(); ++i) setup.explicit_signals.push_back(set.signal(i));
+    setup.context.scheduling_outputs = setup.scenario.commands_node->Keys();
   }
 
   return setup;
@@ -299,11 +308,11 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
         sim::CommandSignal hold;
         hold.name = name;
         hold.initial = static_cast<Eigen::Index>(i) < z0.size() ? z0[static_cast<Eigen::Index>(i)] : 0.0;
-        if (name == "z" && plant.kind() == "quadrotor") hold.initial = setup.operating.x0[plant.states().IndexOf("z")];
+        if (name == "z" && plant.kind() == "quadrotor") hold.initial = setup.operating().x0[plant.states().IndexOf("z")];
         run->signals.push_back(hold);
       }
     }
-    run->result = sim::Simulate(plant, controller, sim::CommandSet(run->signals), setup.operating.x0, scenario.options);
+    run->result = sim::Simulate(plant, controller, sim::CommandSet(run->signals), setup.operating().x0, scenario.options);
     run->simulated = true;
   };
 
@@ -450,7 +459,7 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
   }
   for (const auto& name : plotted) {
     sim::PlotSpec plot;
-    plot.title = scenario.name + ": " + name + " against the command and the reference model";
+    plot.title = name + ": command, controllers, reference model";
     plot.x_label = "t [s]";
     bool command_added = false, reference_added = false;
     for (const Run& run : runs) {
@@ -458,7 +467,7 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
       const sim::TraceTable& trace = run.result.trace;
       const int y = OutputColumn(trace, name);
       if (y < 0 || trace.Find(name + "_cmd") < 0) continue;
-      if (plot.y_label.empty()) plot.y_label = sim::ColumnLabel(trace, trace.names()[y]);
+      if (plot.y_label.empty()) plot.y_label = name + " [" + trace.units()[y] + "]";
       if (!command_added) {
         plot.series.push_back(sim::TimeSeriesFromTrace(trace, name + "_cmd", "command"));
         plot.series.back().style = "dotted";
@@ -483,7 +492,7 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
   for (const PlotRequest& request : scenario.plots) {
     sim::PlotSpec plot;
     const double xf = DisplayFactor(request.x_unit, nullptr), yf = DisplayFactor(request.unit, nullptr);
-    plot.title = request.title.empty() ? scenario.name + ": " + request.y + " vs " + request.x : request.title;
+    plot.title = request.title.empty() ? request.y + " vs " + request.x : request.title;
     for (const Run& run : runs) {
       if (!run.simulated) continue;
       const sim::TraceTable& trace = run.result.trace;

@@ -79,7 +79,8 @@ ScenarioSpec ReadScenario(const ConfigNode& config);
 struct ScenarioSetup {
   std::unique_ptr<model::Plant> design_plant, sim_plant;
   Sections sections;
-  OperatingModel operating;
+  std::vector<OperatingModel> operating_points;  ///< one, or every point of a trim schedule
+  OperatingModel& operating() { return operating_points.front(); }
   ControllerContext context;
   ScenarioSpec scenario;
   std::vector<ControllerSpec> controllers;

@@ -50,6 +50,7 @@ class DesignCoordinatesController : public adapt::Controller {
   void Update(double t_s, double dt_s, const Eigen::VectorXd& y, const Eigen::VectorXd& command,
               Eigen::VectorXd* u) override;
   void SetAdaptation(bool enabled) override { inner_->SetAdaptation(enabled); }
+  void SetAdaptationWeight(double weight) override { inner_->SetAdaptationWeight(weight); }
   bool adaptive() const override { return inner_->adaptive(); }
   Eigen::VectorXd ReferenceOutputs() const override { return inner_->ReferenceOutputs(); }
   Eigen::VectorXd TrimEstimate() const override { return inner_->TrimEstimate(); }

@@ -238,6 +238,12 @@ TrimSetup ReadTrimSetup(const ConfigNode& trim_node, const model::Plant& plant) 
       if (count < 1 || count > 1000) throw circle.Error("count", "expected 1..1000 points");
       if (!(radius > 0.0)) throw circle.Error("radius", "expected a radius > 0");
       setup.points = MakeCircleSchedule(plant, center_forward, center_climb, radius, count);
+      if (circle.Has("altitude")) {
+        const int z = plant.states().Find("z");
+        if (z < 0) throw circle.Error("altitude", "the model has no NED down position z");
+        const double altitude_m = ReadQuantity(circle.Child("altitude"), "m");
+        for (auto& point : setup.points) point.Variable("z").value = -altitude_m;
+      }
     }
   }
   if (auto options = trim_node.OptionalChild("options")) {
