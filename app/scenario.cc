@@ -316,6 +316,24 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
     run->simulated = true;
   };
 
+  // A quadrotor whose rotors cannot lift the simulated mass is a result, not a run into the ground.
+  if (setup.sim_plant->kind() == "quadrotor") {
+    const adapt::HoverFeasibility feasibility = adapt::QuadHoverFeasibility(*setup.sim_plant, 1.0);
+    report["hover_feasibility"] = {{"feasible", feasibility.feasible},
+                                   {"thrust_to_weight", feasibility.thrust_to_weight},
+                                   {"hover_command", feasibility.hover_command},
+                                   {"command_max", feasibility.command_max},
+                                   {"hover_throttle_percent", feasibility.hover_throttle_percent},
+                                   {"message", feasibility.message}};
+    if (!feasibility.feasible) {
+      report["scenario"] = {{"name", scenario.name}, {"plant", setup.sim_plant->ProvenanceJson()}};
+      report["controllers"] = nlohmann::json::object();
+      throw NumericalFailure("hover_infeasible", "the simulated quadrotor cannot hover: " + feasibility.message +
+                                                     " (thrust-to-weight " + std::to_string(feasibility.thrust_to_weight) +
+                                                     "); no controller was simulated");
+    }
+  }
+
   for (const ControllerSpec& spec : setup.controllers) {
     Run& run = runs.emplace_back();
     build_and_run(spec, *setup.sim_plant, &run);
@@ -644,6 +662,32 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
                   }
                   return nullptr;
                 });
+    }
+  }
+  // Who wins each output, by how much (whole run).
+  {
+    sim::MarkdownTable table({"output", "metric", "best", "value", "runner-up", "value ", "margin [%]"});
+    int rows = 0;
+    for (const auto& name : plotted) {
+      for (const char* metric : {"rms_error", "max_error", "steady_state_error"}) {
+        std::vector<std::pair<double, std::string>> ranked;
+        for (const Run& run : runs) {
+          const nlohmann::json& e = controllers_json[run.name];
+          if (!run.simulated || run.result.diverged || !e.contains("metrics") || !e["metrics"].contains(name)) continue;
+          const double v = std::abs(JsonNumber(e["metrics"][name][metric]));
+          if (std::isfinite(v)) ranked.emplace_back(v, run.name);
+        }
+        if (ranked.size() < 2) continue;
+        std::sort(ranked.begin(), ranked.end());
+        const double margin = ranked[1].first > 0 ? 100.0 * (1.0 - ranked[0].first / ranked[1].first) : 0.0;
+        table.AddRow({name, metric, ranked[0].second, sim::FormatSignificant(ranked[0].first, 3), ranked[1].second,
+                      sim::FormatSignificant(ranked[1].first, 3), sim::FormatSignificant(margin, 3)});
+        ++rows;
+      }
+    }
+    if (rows) {
+      md << "## Who wins (whole run; margin = how much smaller than the runner-up)\n\n" << table.ToString() << "\n";
+      report["winners_markdown"] = table.ToString();
     }
   }
   if (reference_run) {
