@@ -35,10 +35,10 @@ void RegisterScenarioCommand(CLI::App& app, int* exit_code, const std::string& n
       if (name == "pipeline") {
         // The earlier stages' reports, each in the format its own command writes.
         const linearize::LinearModel& model = setup.operating().linear.model;
-        if (setup.sections.trim) {
+        if (setup.sections.trim && setup.trim_report.is_object()) {
           nlohmann::json trim = MakeReport("trim");
           trim["config"] = config.Resolved();
-          trim.update(setup.operating().trim_report);
+          trim.update(setup.trim_report);
           WriteReport(context.out_dir, trim);
         }
         nlohmann::json lin = MakeReport("linearize");
@@ -47,7 +47,7 @@ void RegisterScenarioCommand(CLI::App& app, int* exit_code, const std::string& n
                                                     setup.operating().u0));
         WriteReport(context.out_dir, lin);
         summary << setup.operating().linear.summary.BriefReport() << "\n";
-        if (setup.context.postcompensator.size()) {
+        {
           const mfd::MfdAnalysis analysis =
               mfd::AnalyzeLinearModel(model, setup.context.postcompensator, setup.context.mfd_options);
           nlohmann::json m = MakeReport("mfd");
@@ -56,6 +56,7 @@ void RegisterScenarioCommand(CLI::App& app, int* exit_code, const std::string& n
           m["observability_index"] = analysis.mfd.observability_index;
           m["reconstruction_residual"] = analysis.summary.checks.reconstruction_residual;
           m["det_Rp_vs_charpoly_rel_err"] = analysis.summary.checks.det_Rp_vs_charpoly_rel_err;
+          m["square"] = setup.context.postcompensator.size() > 0 || model.num_outputs() == model.num_inputs();
           m["relative_degrees"] = {{"column", analysis.relative_degrees.column}, {"row", analysis.relative_degrees.row}};
           m["Kp"] = MatrixToJson(analysis.interactor.Kp);
           m["det_Kp"] = analysis.interactor.det_Kp;

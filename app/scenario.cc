@@ -201,6 +201,7 @@ ScenarioSetup ReadScenarioSetup(const ConfigNode& config, const std::string& onl
   nlohmann::json trim_report;
   setup.operating_points = LinearModels(*setup.design_plant, setup.sections, config, &trim_report);
   if (setup.sections.trim) report["trim"] = trim_report;
+  setup.trim_report = trim_report;
   for (const OperatingModel& at : setup.operating_points) {
     if (!at.ok) throw NumericalFailure(at.failure, at.message);
   }
