@@ -1,0 +1,87 @@
+# Paper task 1, fig. 5: training by the square-wave steps, adaptation stopped at 600 s, then
+# steps to random speeds in [28, 40] ft/s (drawn once with Python's random.seed(5) and written
+# here, so the run is reproducible) to test what was learned.
+# Based on task 1 (sec. IV.B, figs. 3-4): steps in forward speed between 28 and 40 ft/s on the
+# longitudinal helicopter (lateral-directional states held at trim, no actuator dynamics),
+# simulated with mass and Iyy 20 % above the design model. Full state measured (the paper's
+# LQ "assuming full state access"). Adaptation stops at 320 s.
+# Controllers: LQ (eq. 44 fixed, d_hat = 0), the full-state adaptive law of eqs. 44-47 with
+# the trim estimate d_hat, and dynamic inversion with integral action.
+# Run: heliadapt compare --config examples/task1_random_steps_20pct.yaml --out out/task1_20pct
+model: {params: xcell60}
+plant:
+  params: xcell60
+  perturb: {m_e: {scale: 1.2}, Iyy: {scale: 1.2}}
+trim:
+  maneuver:
+    kind: straight
+    forward: {value: 28, unit: ft/s}
+    altitude: {value: 1000, unit: m}   # out of ground effect
+linearize:
+  reduce:
+    subset: longitudinal
+    minimal: {mode: check, tol: 1.0e-10}
+  outputs: [u, w, q, theta, Omega]
+simulation:
+  plant_step: 0.001
+  controller_rate: 100
+  trace_interval: 0.05
+  measure: all_states
+  hold_states: [v, p, r, b1, b1_fb]   # longitudinal dynamics only (paper tasks 1-2)
+scenario:
+  name: task1_random_steps_20pct
+  description: >-
+    Paper task 1: forward-speed steps 28 <-> 40 ft/s every 60 s, +20 % mass and Iyy,
+    adaptation stopped at 600 s, random steps after.
+  duration: 1200
+  adaptation_stop: 600
+  commands:
+    u: {unit: ft/s, initial: 28, steps: [[20, 40], [80, 28], [140, 40], [200, 28], [260, 40], [320, 28], [380, 40], [440, 28], [500, 40], [560, 28], [620, 35.5], [680, 36.9], [740, 37.5], [800, 39.3], [860, 36.9], [920, 39.1], [980, 28.3], [1040, 33.6], [1100, 39.3], [1160, 35.8]]}
+  phases:
+    - {name: first_steps, start: 0, end: 140}
+    - {name: adapting, start: 0, end: 600}
+    - {name: random_after_stop, start: 600, end: 1200}
+  plots:
+    - {y: u, unit: ft/s}
+    - {y: a1, unit: deg, window: [0, 180]}
+  claims:
+    - {text: "steady-state bias reduced against LQ (paper: by up to 95 %)", metric: steady_state_error, output: u,
+       phase: random_after_stop, controller: full_state_adaptive, baseline: lq, paper: "up to 95 %"}
+    - {text: "steady-state bias reduced against LQ while adapting", metric: steady_state_error, output: u,
+       phase: adapting, controller: full_state_adaptive, baseline: lq, paper: "up to 95 %"}
+    - {text: "smaller overshoot than DI with integrators after the first steps (paper: DI up to 10 %)", metric: overshoot,
+       output: u, phase: random_after_stop, controller: full_state_adaptive, baseline: di, paper: "DI 10 %, adaptive none"}
+    - {text: "shorter settling than DI with integrators (paper: DI > 40 s)", metric: settling_time, output: u,
+       phase: random_after_stop, controller: full_state_adaptive, baseline: di, paper: "DI > 40 s"}
+controllers:
+  lq:
+    design:
+      kind: lq
+      lq:
+        # Bryson's rule: 1 / (acceptable excursion)^2 per state and input (SI units)
+        state_weights: {u: 1.0, w: 1.0, q: 4.0, theta: 25.0, Omega: 0.01, a1: 1.0, a1_fb: 1.0}
+        input_weights: {U_pcyc: 400.0, U_col: 400.0, U_thr: 25.0}
+        tracked_outputs: [u, w, Omega]
+  full_state_adaptive:
+    design:
+      kind: lq
+      lq:
+        # Bryson's rule: 1 / (acceptable excursion)^2 per state and input (SI units)
+        state_weights: {u: 1.0, w: 1.0, q: 4.0, theta: 25.0, Omega: 0.01, a1: 1.0, a1_fb: 1.0}
+        input_weights: {U_pcyc: 400.0, U_col: 400.0, U_thr: 25.0}
+        tracked_outputs: [u, w, Omega]
+    adaptation: {gamma_K: 0.001, gamma_d: 0.01}
+  di:
+    design:
+      kind: dynamic_inversion
+      dynamic_inversion:
+        tracked_outputs: [u, w, Omega]
+        # u is inverted through the pitch attitude (degree 4: pitch cyclic -> flapping -> q ->
+        # theta -> u), the classical helicopter speed loop. At its structural degree 1 only the
+        # collective's thrust tilt reaches u_dot and L is singular; at degree 2 (through the
+        # flapping alone) the zero dynamics are unstable (+1.1 1/s); see docs/design.md.
+        relative_degrees: {u: 4}
+        poles:
+          u: [-0.8, -1.0, -1.2, -1.4, -1.6]
+          w: [-1.0, -1.5]
+          Omega: [-2.0, -2.5]
