@@ -1,4 +1,5 @@
 heliadapt_add_test(cli_test SOURCES cli_test.cc)
+heliadapt_add_test(scenario_cli_test SOURCES scenario_cli_test.cc)
 
 # find_package(heliadapt) from an installed tree, linking heliadapt::design.
 add_test(NAME PackageTest.FindPackageAndLinkDesign

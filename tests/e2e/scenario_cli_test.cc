@@ -1,0 +1,128 @@
+// simulate / compare / pipeline end to end (issue 7, issue 8), on the shipped scenario files.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/support/cli_runner.h"
+
+namespace heliadapt::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json Report(const std::string& path) { return nlohmann::json::parse(ReadText(path)); }
+
+TEST(ScenarioCli, Task1ComparesLqAdaptiveAndDi) {
+  const std::string out = MakeTempDir("e2e_task1");
+  const CliResult r = RunCli({"compare", "--config", SourcePath("examples/task1_forward_steps_20pct.yaml"), "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto report = Report(out + "/compare.json");
+  EXPECT_EQ(report["scenario"]["name"], "task1_forward_steps_20pct");
+  for (const char* name : {"lq", "full_state_adaptive", "di"}) {
+    const auto& c = report["controllers"][name];
+    ASSERT_TRUE(c.is_object()) << name;
+    EXPECT_EQ(c["diverged"], false) << name;
+    EXPECT_DOUBLE_EQ(c["sim_time_s"].get<double>(), 500.0) << name;
+    EXPECT_GT(c["wall_time_s"].get<double>(), 0.0);
+    for (const char* key : {"rms_error", "max_error", "steady_state_error", "overshoot", "rise_time", "settling_time"}) {
+      EXPECT_TRUE(c["metrics"]["u"].contains(key)) << name << " " << key;
+    }
+    EXPECT_EQ(c["phases"].size(), 3u);
+    EXPECT_TRUE(fs::exists(c["gain_file"].get<std::string>())) << name;
+    EXPECT_TRUE(fs::exists(c["trace_file"].get<std::string>())) << name;
+  }
+  // The paper's first claim on our model: adaptation removes most of the LQ's steady-state
+  // bias in u, and keeps it removed after adaptation stops (measured 0.0104 vs 0.0847 m/s).
+  const auto after = [&](const char* name) {
+    return report["controllers"][name]["phases"][2]["metrics"]["u"]["steady_state_error"].get<double>();
+  };
+  EXPECT_LT(after("full_state_adaptive"), 0.5 * after("lq"));
+  EXPECT_TRUE(fs::exists(out + "/report.md"));
+  EXPECT_TRUE(fs::exists(out + "/plots/u.svg"));
+  EXPECT_NE(ReadText(out + "/report.md").find("The paper's claims on our model"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(ScenarioCli, SimulateRunsOneControllerAndNeedsAChoiceAmongSeveral) {
+  const std::string out = MakeTempDir("e2e_sim");
+  const std::string config = SourcePath("examples/task1_forward_steps_20pct.yaml");
+  const CliResult several = RunCli({"simulate", "--config", config, "--out", out});
+  EXPECT_EQ(several.exit_code, 2) << several.err;
+  EXPECT_NE(several.err.find("--controller"), std::string::npos) << several.err;
+  const CliResult one = RunCli({"simulate", "--config", config, "--out", out, "--controller", "lq"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const auto report = Report(out + "/simulate.json");
+  EXPECT_EQ(report["controllers"].size(), 1u);
+  EXPECT_GT(report["controllers"]["lq"]["sim_time_s"].get<double>(), 0.0);
+  fs::remove_all(out);
+}
+
+TEST(ScenarioCli, BadControllerAndCommandKeysAreBadInput) {
+  const std::string out = MakeTempDir("e2e_bad");
+  std::string text = ReadText(SourcePath("examples/quad_mass_1.27.yaml"));
+  WriteText(out + "/unknown.yaml", text + "  lqr: {}\n");
+  const CliResult unknown = RunCli({"compare", "--config", out + "/unknown.yaml", "--out", out});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("unknown controller 'lqr'"), std::string::npos) << unknown.err;
+  const auto at = text.find("    z: {unit: m");
+  ASSERT_NE(at, std::string::npos);
+  WriteText(out + "/command.yaml", text.substr(0, at) + "    w: {unit: m/s, initial: 0}\n" + text.substr(at));
+  const CliResult command = RunCli({"compare", "--config", out + "/command.yaml", "--out", out});
+  EXPECT_EQ(command.exit_code, 2);
+  EXPECT_NE(command.err.find("not an output any controller tracks"), std::string::npos) << command.err;
+  EXPECT_NE(command.err.find("command.yaml:"), std::string::npos) << command.err;
+  fs::remove_all(out);
+}
+
+TEST(ScenarioCli, QuadrotorMassStepsAndTheInfeasibleMass) {
+  const std::string out = MakeTempDir("e2e_quad");
+  const CliResult ok = RunCli({"compare", "--config", SourcePath("examples/quad_mass_1.5.yaml"), "--out", out});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto report = Report(out + "/compare.json");
+  for (const char* name : {"cascade", "mit_mrac", "spr_mrac", "modified_mrac"}) {
+    const double lowest = report["controllers"][name]["lowest_altitude_m"].get<double>();
+    EXPECT_GT(lowest, 1.2) << name;
+    EXPECT_LT(lowest, 1.5) << name;
+  }
+  EXPECT_GT(report["controllers"]["modified_mrac"]["lowest_altitude_m"].get<double>(),
+            report["controllers"]["cascade"]["lowest_altitude_m"].get<double>());
+  const CliResult heavy = RunCli({"compare", "--config", SourcePath("examples/quad_mass_2.3.yaml"), "--out", out});
+  EXPECT_EQ(heavy.exit_code, 3) << heavy.err;
+  const auto failed = Report(out + "/compare.json");
+  EXPECT_EQ(failed["error"]["reason"], "hover_infeasible");
+  EXPECT_EQ(failed["hover_feasibility"]["feasible"], false);
+  EXPECT_LT(failed["hover_feasibility"]["thrust_to_weight"].get<double>(), 1.0);
+  fs::remove_all(out);
+}
+
+TEST(ScenarioCli, PipelineWritesEveryStage) {
+  const std::string out = MakeTempDir("e2e_pipeline");
+  const CliResult r = RunCli({"pipeline", "--config", SourcePath("examples/pipeline_helicopter.yaml"), "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* file : {"trim.json", "linearize.json", "mfd.json", "design.json", "compare.json", "pipeline.json",
+                           "report.md", "gains_lq.json", "gains_full_state_adaptive.json", "gains_di.json"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + file)) << file;
+  }
+  EXPECT_EQ(Report(out + "/trim.json")["ok"], true);
+  EXPECT_EQ(Report(out + "/design.json")["controllers"].size(), 3u);
+  fs::remove_all(out);
+}
+
+TEST(ScenarioCli, Task2RunsTheGainScheduleAndNamesTheDiFailure) {
+  const std::string out = MakeTempDir("e2e_task2");
+  const CliResult r = RunCli({"compare", "--config", SourcePath("examples/task2_circle_20pct.yaml"), "--out", out});
+  EXPECT_EQ(r.exit_code, 3) << r.err;  // the DI baseline has unstable internal dynamics at point 7
+  const auto report = Report(out + "/compare.json");
+  EXPECT_EQ(report["controllers"]["di"]["design_failure"]["kind"], "unstable_internal_dynamics");
+  for (const char* name : {"lq", "full_state_adaptive"}) {
+    const auto& c = report["controllers"][name];
+    EXPECT_EQ(c["diverged"], false) << name;
+    EXPECT_EQ(c["cycles"].size(), 10u) << name;
+    EXPECT_EQ(c["num_parameters"].get<int>() % 12, 0) << name;  // twelve scheduled points
+  }
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace heliadapt::testing
