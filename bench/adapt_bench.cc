@@ -10,38 +10,12 @@
 #include <Eigen/Core>
 
 #include "adapt/pole_placement.h"
+#include "bench/synthetic_gains.h"
 
 namespace {
 
 using heliadapt::adapt::PolePlacementController;
-using heliadapt::adapt::PolePlacementGains;
 using heliadapt::adapt::PolePlacementOptions;
-
-PolePlacementGains Gains(int m, int nu, int p) {
-  PolePlacementGains gains;
-  gains.nu = nu;
-  Eigen::VectorXd r_q = Eigen::VectorXd::Ones(1);
-  for (int k = 1; k < nu; ++k) {  // (s + 5)^(nu - 1)
-    Eigen::VectorXd next = Eigen::VectorXd::Zero(k + 1);
-    next.head(k) += 5.0 * r_q;
-    next.tail(k) += r_q;
-    r_q = next;
-  }
-  gains.r_q = r_q;
-  gains.K_0 = Eigen::MatrixXd::Identity(m, m);
-  gains.C.assign(nu - 1, 0.01 * Eigen::MatrixXd::Ones(m, m));
-  gains.D.assign(nu, -0.1 * Eigen::MatrixXd::Identity(m, m));
-  gains.reference_denominators.assign(m, Eigen::Vector3d(2.0, 3.0, 1.0));
-  gains.K_p = Eigen::MatrixXd::Identity(m, m);
-  gains.postcompensator = Eigen::MatrixXd::Random(m, p);  // T of eq. 32, m x p
-  gains.precompensator_orders.assign(m, 0);
-  gains.precompensator_orders[0] = 1;
-  std::vector<int> inputs;
-  for (int i = 0; i < m; ++i) inputs.push_back(i);
-  gains.input_indices = inputs;
-  gains.u0 = Eigen::VectorXd::Zero(m + 1);  // one more plant input held at trim (throttle)
-  return gains;
-}
 
 void BM_AdaptiveUpdate(benchmark::State& state) {
   const int m = static_cast<int>(state.range(0)), nu = static_cast<int>(state.range(1));
@@ -60,7 +34,7 @@ void BM_AdaptiveUpdate(benchmark::State& state) {
     name += std::to_string(i);
     names.push_back({name, "1", ""});
   }
-  PolePlacementController controller(Gains(m, nu, p), options, heliadapt::SignalLayout(names), p, m + 1);
+  PolePlacementController controller(heliadapt::bench::SyntheticGains(m, nu, p), options, heliadapt::SignalLayout(names), p, m + 1);
   Eigen::VectorXd y = Eigen::VectorXd::Random(p), command = Eigen::VectorXd::Random(m), u(m + 1);
   double t = 0.0;
   for (auto _ : state) {
