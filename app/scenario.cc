@@ -448,10 +448,29 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
       entry["position_error"] = position_errors(run, windows);
     }
     const int z = r.trace.Find("z");
-    if (setup.sim_plant->kind() == "quadrotor" && z >= 0) {
-      double lowest = kInfinity;
-      for (std::size_t i = 0; i < r.trace.num_rows(); ++i) lowest = std::min(lowest, -r.trace.at(i, z));
+    const int z_cmd = r.trace.Find("z_cmd");
+    if (setup.sim_plant->kind() == "quadrotor" && z >= 0 && z_cmd >= 0) {
+      // Seed 000's figures for a mass step while holding altitude: the lowest point, the
+      // recovery (last time outside 5 % of the largest drop, and outside 2 cm) and the
+      // overshoot above the command after the lowest point, in % of the drop.
+      double lowest = kInfinity, worst_drop = 0.0, t_lowest = 0.0;
+      for (std::size_t i = 0; i < r.trace.num_rows(); ++i) {
+        const double altitude = -r.trace.at(i, z), drop = -r.trace.at(i, z_cmd) - altitude;
+        if (altitude < lowest) lowest = altitude, t_lowest = r.trace.at(i, 0);
+        worst_drop = std::max(worst_drop, drop);
+      }
+      double recovery_5pct = 0.0, recovery_2cm = 0.0, overshoot = 0.0;
+      for (std::size_t i = 0; i < r.trace.num_rows(); ++i) {
+        const double t = r.trace.at(i, 0), e = std::abs(r.trace.at(i, z) - r.trace.at(i, z_cmd));
+        if (e > 0.05 * worst_drop) recovery_5pct = t;
+        if (e > 0.02) recovery_2cm = t;
+        if (t > t_lowest) overshoot = std::max(overshoot, r.trace.at(i, z_cmd) - r.trace.at(i, z));
+      }
       entry["lowest_altitude_m"] = lowest;
+      entry["largest_drop_m"] = worst_drop;
+      entry["recovery_time_5pct_s"] = recovery_5pct;
+      entry["recovery_time_2cm_s"] = recovery_2cm;
+      entry["overshoot_after_drop_percent"] = worst_drop > 0 ? 100.0 * overshoot / worst_drop : 0.0;
     }
     entry["learned"] = controller.ParametersJson();
     entry["trim_estimate"] = VectorToJson(controller.TrimEstimate());
@@ -706,10 +725,16 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
     md << table.ToString() << "\n";
   }
   if (setup.sim_plant->kind() == "quadrotor") {
-    sim::MarkdownTable table({"controller", "lowest altitude [m]"});
+    sim::MarkdownTable table({"controller", "lowest altitude [m]", "largest drop [m]", "recovery to 5 % [s]",
+                              "recovery to 2 cm [s]", "overshoot after the drop [%]"});
     for (const Run& run : runs) {
       const nlohmann::json& e = controllers_json[run.name];
-      if (e.contains("lowest_altitude_m")) table.AddRow(run.name, {JsonNumber(e["lowest_altitude_m"])}, 4);
+      if (e.contains("lowest_altitude_m")) {
+        table.AddRow(run.name, {JsonNumber(e["lowest_altitude_m"]), JsonNumber(e["largest_drop_m"]),
+                                JsonNumber(e["recovery_time_5pct_s"]), JsonNumber(e["recovery_time_2cm_s"]),
+                                JsonNumber(e["overshoot_after_drop_percent"])},
+                     4);
+      }
     }
     md << "## Altitude\n\n" << table.ToString() << "\n";
   }
