@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -335,6 +336,22 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
     }
   }
 
+  // Equilibrate before factorizing: the columns of M hold coefficients of R_p and Z_p, which on
+  // the helicopter differ by over four decades (2e3 .. 8e7), and the rows powers of s. Unscaled,
+  // SPQR's threshold rank decision (a column counts as dead below tol) dropped a direction
+  // the solution needs and the basic solution came back with |Theta| ~ 1e85 (hover, nu = 4).
+  // Rows are scaled to unit norm, then columns; the solve is in Y = D_c^-1 X, and the minimum
+  // norm below is that of Y (the equilibrated unknowns).
+  const std::vector<Eigen::Triplet<double>> raw_entries = entries;
+  const Eigen::MatrixXd raw_rhs = rhs;
+  Eigen::VectorXd row_scale = Eigen::VectorXd::Zero(rows), col_scale = Eigen::VectorXd::Zero(cols);
+  for (const auto& e : entries) row_scale[e.row()] += e.value() * e.value();
+  for (int r = 0; r < rows; ++r) row_scale[r] = row_scale[r] > 0.0 ? 1.0 / std::sqrt(row_scale[r]) : 1.0;
+  for (const auto& e : entries) col_scale[e.col()] += std::pow(e.value() * row_scale[e.row()], 2);
+  for (int c = 0; c < cols; ++c) col_scale[c] = col_scale[c] > 0.0 ? 1.0 / std::sqrt(col_scale[c]) : 1.0;
+  for (auto& e : entries) e = Eigen::Triplet<double>(e.row(), e.col(), e.value() * row_scale[e.row()] * col_scale[e.col()]);
+  rhs = row_scale.asDiagonal() * rhs;
+
   Cholmod cholmod;
   cholmod_common* cc = cholmod.common();
   const double column_scale = std::max(MaxColumnNorm(cols, entries), 1e-300);
@@ -379,37 +396,24 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
     summary.rank_augmented = static_cast<int>(rank_aug);
   }
 
-  // Minimum norm: project the basic solution onto the row space of M (first `rank` columns of
-  // Q in M^T E = Q R).
-  if (rank < cols && rank > 0) {
-    std::vector<Eigen::Triplet<double>> transposed;
-    transposed.reserve(entries.size());
-    for (const auto& e : entries) transposed.emplace_back(e.col(), e.row(), e.value());
-    cholmod_sparse* Mt = cholmod.FromTriplets(cols, rows, transposed);
-    cholmod_sparse* Q = nullptr;
-    cholmod_sparse* Rt = nullptr;
-    Long* Et = nullptr;
-    const Long rank_t = SuiteSparseQR<double>(SPQR_ORDERING_DEFAULT, tol, 0, Mt, &Q, &Rt, &Et, cc);
-    cholmod.Keep(Q);
-    cholmod.Keep(Rt);
-    cholmod.Keep(Et, static_cast<std::size_t>(rows));
-    if (Q != nullptr && rank_t == rank) {
-      const Eigen::MatrixXd Q1 = Cholmod::ToDense(Q).leftCols(rank_t);
-      X = Q1 * (Q1.transpose() * X);
-    } else {
-      // SPQR's two rank decisions disagree (a singular value near the tolerance): fall back to a
-      // dense complete orthogonal decomposition of the same M for the minimum-norm solution.
-      Eigen::MatrixXd dense(rows, cols);
-      dense.setZero();
-      for (const auto& e : entries) dense(e.row(), e.col()) += e.value();
-      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(dense);
-      cod.setThreshold(options.rank_tolerance);
-      X = cod.solve(rhs);
-      summary.message = "rank of M^T (" + std::to_string(rank_t) + ") differs from rank of M (" +
-                        std::to_string(rank) + "): minimum norm from a dense complete orthogonal decomposition (rank " +
-                        std::to_string(cod.rank()) + ")";
+  // Minimum-norm solution (of the equilibrated unknowns) by a dense complete orthogonal
+  // decomposition of the same equilibrated M. SPQR above gives the rank, the consistency test
+  // and the condition estimate; its basic solution projected onto the row space of M (Q of
+  // SPQR's QR of M^T), the earlier route, was measured less accurate on the helicopter (hover,
+  // nu = 5: closed-loop pole cluster error 7e-4 and W_m mismatch 4e-5 against 7e-7 and 8e-8
+  // with the dense decomposition), and M is small (at most a few hundred entries a side).
+  {
+    Eigen::MatrixXd dense(rows, cols);
+    dense.setZero();
+    for (const auto& e : entries) dense(e.row(), e.col()) += e.value();
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(dense);
+    cod.setThreshold(options.rank_tolerance);
+    X = cod.solve(rhs);
+    if (cod.rank() != rank) {
+      summary.message = "dense rank " + std::to_string(cod.rank()) + " differs from SPQR's rank " + std::to_string(rank);
     }
   }
+  X = col_scale.asDiagonal() * X;
   summary.free_parameters = m * (cols - summary.rank);
   summary.unique = summary.rank == cols;
 
@@ -421,9 +425,9 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
 
   // Residuals: of the assembled system, and of eq. 23 recomputed with polynomial products.
   Eigen::MatrixXd dense_M = Eigen::MatrixXd::Zero(rows, cols);
-  for (const auto& e : entries) dense_M(e.row(), e.col()) += e.value();
+  for (const auto& e : raw_entries) dense_M(e.row(), e.col()) += e.value();
   summary.system_residual =
-      (dense_M * X - rhs).norm() / std::max(dense_M.norm() * X.norm() + rhs.norm(), 1e-300);
+      (dense_M * X - raw_rhs).norm() / std::max(dense_M.norm() * X.norm() + raw_rhs.norm(), 1e-300);
   MatrixCoefficients lhs_c, lhs_d = solution.controller.D;
   const MatrixCoefficients ZcRp = q > 0 ? Multiply(solution.controller.C, problem.R_p) : MatrixCoefficients{};
   const MatrixCoefficients ZdZp = Multiply(lhs_d, problem.Z_p);
@@ -517,7 +521,7 @@ Eigen::VectorXcd MatchPoles(const Eigen::VectorXcd& requested, const Eigen::Vect
 
 BezoutVerification VerifyBezout(const linearize::LinearModel& plant, const BezoutController& controller,
                                 const std::vector<Eigen::VectorXd>& r_m, const Eigen::VectorXcd& zeros,
-                                std::vector<double> frequencies) {
+                                std::vector<double> frequencies, double cluster_tolerance) {
   const int m = plant.num_inputs();
   HELIADAPT_CHECK(static_cast<int>(r_m.size()) == m, "one r_m per output");
   BezoutVerification result;
@@ -540,10 +544,55 @@ BezoutVerification VerifyBezout(const linearize::LinearModel& plant, const Bezou
   for (Eigen::Index i = 0; i < result.requested.poles.size(); ++i) {
     const double error = std::abs(result.poles_achieved[i] - result.requested.poles[i]) /
                          std::max(1.0, std::abs(result.requested.poles[i]));
-    result.max_pole_error = std::isnan(error) ? std::numeric_limits<double>::infinity()
-                                              : std::max(result.max_pole_error, error);
+    result.max_individual_pole_error = std::isnan(error) ? std::numeric_limits<double>::infinity()
+                                                         : std::max(result.max_individual_pole_error, error);
   }
-  if (result.requested.poles.size() != eigenvalues.size()) result.max_pole_error = std::numeric_limits<double>::infinity();
+  // Cluster check: every root of r_q is a 2m-fold closed-loop pole and shared reference poles
+  // repeat per channel, so single eigenvalues of such a cluster move by up to eps^(1/k) (a
+  // Jordan block of size k) and a greedy match mixes close clusters. The mean of the k
+  // eigenvalues nearest a cluster is well conditioned (it is trace/k of the invariant
+  // subspace), so it is compared with the cluster's requested mean.
+  const Eigen::Index count = result.requested.poles.size();
+  std::vector<int> cluster(count);
+  for (Eigen::Index i = 0; i < count; ++i) cluster[i] = static_cast<int>(i);
+  std::function<int(int)> root = [&](int i) { return cluster[i] == i ? i : cluster[i] = root(cluster[i]); };
+  for (Eigen::Index i = 0; i < count; ++i)
+    for (Eigen::Index j = i + 1; j < count; ++j) {
+      const auto& a = result.requested.poles[i];
+      const auto& b = result.requested.poles[j];
+      if (std::abs(a - b) <= cluster_tolerance * std::max(1.0, std::abs(a))) cluster[root(static_cast<int>(j))] = root(static_cast<int>(i));
+    }
+  std::vector<bool> used(eigenvalues.size(), false);
+  result.num_pole_clusters = 0;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    if (root(static_cast<int>(i)) != i) continue;
+    std::vector<Eigen::Index> members;
+    std::complex<double> requested_mean = 0.0;
+    for (Eigen::Index j = 0; j < count; ++j)
+      if (root(static_cast<int>(j)) == i) members.push_back(j), requested_mean += result.requested.poles[j];
+    requested_mean /= static_cast<double>(members.size());
+    std::complex<double> achieved_mean = 0.0;
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      Eigen::Index best = -1;
+      double best_distance = std::numeric_limits<double>::infinity();
+      for (Eigen::Index e = 0; e < eigenvalues.size(); ++e)
+        if (!used[e] && std::abs(eigenvalues[e] - requested_mean) < best_distance)
+          best_distance = std::abs(eigenvalues[e] - requested_mean), best = e;
+      if (best < 0) {
+        achieved_mean = std::numeric_limits<double>::quiet_NaN();
+        break;
+      }
+      used[best] = true;
+      achieved_mean += eigenvalues[best] / static_cast<double>(members.size());
+    }
+    ++result.num_pole_clusters;
+    const double error = std::abs(achieved_mean - requested_mean) / std::max(1.0, std::abs(requested_mean));
+    result.max_pole_error = std::isnan(error) ? std::numeric_limits<double>::infinity() : std::max(result.max_pole_error, error);
+  }
+  if (result.requested.poles.size() != eigenvalues.size()) {
+    result.max_pole_error = std::numeric_limits<double>::infinity();
+    result.max_individual_pole_error = std::numeric_limits<double>::infinity();
+  }
 
   if (frequencies.empty())
     for (int k = 0; k <= 60; ++k) frequencies.push_back(std::pow(10.0, -2.0 + 4.0 * k / 60.0));

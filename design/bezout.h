@@ -136,19 +136,26 @@ struct RequestedPoles {
 struct BezoutVerification {
   Eigen::VectorXcd poles_achieved;   ///< eig(A_cl), matched to `requested` order
   RequestedPoles requested;
-  double max_pole_error = 0.0;       ///< max |p_a - p_r| / max(1, |p_r|) over matched pairs
+  /// Over clusters of requested poles (poles within cluster_tolerance of each other, relative,
+  /// e.g. the 2m copies of each root of r_q): |mean of the cluster's k nearest eigenvalues -
+  /// mean of the requested| / max(1, |mean requested|); a simple pole is a cluster of one.
+  double max_pole_error = 0.0;
+  /// max |p_a - p_r| / max(1, |p_r|) over the greedy pairs of MatchPoles (ill-conditioned for
+  /// repeated poles: a k-fold pole can move by eps^(1/k)).
+  double max_individual_pole_error = 0.0;
+  int num_pole_clusters = 0;
   double model_match_error = 0.0;    ///< max over the grid of ||T(jw) - W_m(jw)||_2 / ||W_m(jw)||_2
   double max_closed_loop_real = 0.0; ///< 1/s
   std::vector<double> frequencies_rad_s;
 };
 
-/// Eigenvalues of the closed loop against the requested poles (greedy nearest matching) and
-/// its transfer matrix against W_m = diag(1/r_m,i) on `frequencies_rad_s` (empty: 61 points
-/// log-spaced over 1e-2..1e2 rad/s).
+/// Eigenvalues of the closed loop against the requested poles (cluster means and greedy nearest
+/// pairs, see BezoutVerification) and its transfer matrix against W_m = diag(1/r_m,i) on
+/// `frequencies_rad_s` (empty: 61 points log-spaced over 1e-2..1e2 rad/s).
 BezoutVerification VerifyBezout(const linearize::LinearModel& plant, const BezoutController& controller,
                                 const std::vector<Eigen::VectorXd>& r_m,
                                 const Eigen::VectorXcd& transmission_zeros,
-                                std::vector<double> frequencies_rad_s = {});
+                                std::vector<double> frequencies_rad_s = {}, double cluster_tolerance = 1e-3);
 
 /// Greedy matching: for each requested pole (in order) the nearest unused achieved one.
 Eigen::VectorXcd MatchPoles(const Eigen::VectorXcd& requested, const Eigen::VectorXcd& achieved);

@@ -265,7 +265,17 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
   out->report["poles_requested_source"] = check.requested.sources;
   out->report["poles_achieved"] = PolesToJson(check.poles_achieved);
   out->report["max_pole_error"] = check.max_pole_error;
+  out->report["max_individual_pole_error"] = check.max_individual_pole_error;
+  out->report["pole_clusters"] = check.num_pole_clusters;
   out->report["model_match_error"] = check.model_match_error;
+  // The uncompensated linear model the gains were designed on (deviation coordinates), so that
+  // a closed loop can be rebuilt from design.json and the gain file alone.
+  out->report["linear_model"] = {{"A", MatrixToJson(model.A)},
+                                 {"B", MatrixToJson(model.B)},
+                                 {"C", MatrixToJson(model.C)},
+                                 {"states", model.states.Names()},
+                                 {"inputs", model.inputs.Names()},
+                                 {"outputs", model.outputs.Names()}};
   out->report["max_closed_loop_real"] = check.max_closed_loop_real;
 
   const BezoutController& c = solution.controller;

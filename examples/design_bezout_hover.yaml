@@ -20,6 +20,12 @@ design:
   kind: bezout
   gain_file: gains_bezout_hover.json
   bezout:
-    filter_poles: [-3.0, -3.5, -4.0, -4.5, -5.0, -5.5]   # roots of r_q (first nu - 1 used)
+    # nu = 5, one above the observability index (4) of T W_p W_c: with nu = 4 the equilibrated
+    # Sylvester matrix is square in its rows (32 x 35) but its condition estimate is 3.6e10 and
+    # the closed loop misses W_m by 8e-6; nu = 5 gives 7e-9 (measured, docs/design.md).
+    nu: 5
+    # Roots of r_q (first nu - 1 used), away from the transmission zeros (-0.999,
+    # -0.50 +- 0.85i twice, -2.99 twice) so that no closed-loop pole cluster overlaps a zero.
+    filter_poles: [-5.0, -6.0, -7.0, -8.0, -9.0, -10.0]
     reference_model: hermite                           # W_m = H_p = diag(1/pi_i(s))
-    hermite_poles: [-1.0, -1.4, -1.8]                  # roots of pi_i (first rho_i used)
+    hermite_poles: [-1.5, -2.0, -2.5]                  # roots of pi_i (first rho_i = 2 used)

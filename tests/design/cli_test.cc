@@ -53,11 +53,10 @@ design:
   std::filesystem::remove_all(out);
 }
 
-// DISABLED: measured on 2026-12-13 the hover example is numerically ill-posed: the blended
-// outputs leave a near pole-zero cancellation (mfd coprimeness margin 4.8e-10), the Sylvester
-// matrix has rank 31 of 32 rows with condition estimate 4e7, and the basic solution's closed
-// loop misses W_m (model match error 13.6). Enable once the example is well-posed.
-TEST(DesignCli, DISABLED_BezoutHoverPlacesThePoles) {
+// Hover, blended outputs, W_c (k = 0 0 1 1 1): the compensated interactor is diagonal (row
+// relative degrees 2 2 2 2 2, K_p = L nonsingular); the failure this test was disabled for was
+// the unequilibrated Sylvester solve (docs/design.md, "Why the hover design failed").
+TEST(DesignCli, BezoutHoverPlacesThePoles) {
   const std::string out = MakeTempDir("design_bezout");
   const auto result = RunCli({"design", "--config", SourcePath("examples/design_bezout_hover.yaml"), "--out", out});
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
