@@ -12,6 +12,9 @@ namespace heliadapt::adapt {
 
 std::string PolePlacementOptions::Validate(int m, int nu) const {
   if (relative_degree != 1 && relative_degree != 2) return "relative_degree: must be 1 or 2";
+  if (lyapunov_q0 != "identity" && lyapunov_q0 != "balanced") return "lyapunov_q0: \"identity\" or \"balanced\"";
+  if (high_frequency_gain_signs != "diagonal" && high_frequency_gain_signs != "none")
+    return "high_frequency_gain_signs: \"diagonal\" or \"none\"";
   if (!(w_a_pole_rad_s > 0.0)) return "w_a_pole_rad_s: must be > 0";
   if (!(controller_period_s > 0.0)) return "controller_period_s: must be > 0";
   if (!(adaptation_gain >= 0.0) || !std::isfinite(adaptation_gain)) return "adaptation_gain: must be finite and >= 0";
@@ -90,13 +93,30 @@ PolePlacementController::PolePlacementController(PolePlacementGains gains, PoleP
   // Eq. 42: Gamma K_p + K_p^T Gamma = Q_0, then P = Gamma^-1 (eq. 41).
   const Eigen::MatrixXd K_p = gains_.K_p.size() ? gains_.K_p : Eigen::MatrixXd(gains_.K_0.inverse());
   const Eigen::MatrixXd Q_0 = options_.Q_0.size() ? options_.Q_0 : Eigen::MatrixXd::Identity(m_, m_);
-  gamma_ = SolveLyapunov(K_p, Q_0);
+  // Sign information: eq. 42 needs the eigenvalues of K_p in the right half plane. With the
+  // signs S = diag(sign K_p,ii) the error equation S e_1 = H_p (S K_p) Theta~ zeta holds as
+  // well (H_p is diagonal, so it commutes with S), so the law may use S K_p in eq. 42 and
+  // S e_1 in eq. 40: P = Gamma^-1 S. This is the multivariable form of the SISO law's
+  // sgn(k_p); S = I when K_p already has the property.
+  signs_ = Eigen::VectorXd::Ones(m_);
+  if (options_.high_frequency_gain_signs == "diagonal") {
+    for (int i = 0; i < m_; ++i) signs_[i] = K_p(i, i) < 0.0 ? -1.0 : 1.0;
+  }
+  const Eigen::MatrixXd SK_p = signs_.asDiagonal() * K_p;
+  // "balanced": Q_0 = 2 (S K_p)^T (S K_p), whose solution is Gamma = S K_p when S K_p is
+  // symmetric, so that P S K_p = I: every channel adapts at the rate gamma whatever the size of
+  // its high-frequency gain. With Q_0 = I the rate of a channel scales with its gain squared
+  // (P ~ 2 K_p), four decades apart on the hover helicopter (K_p,ii from 32 to 1924).
+  const Eigen::MatrixXd Q_0_used =
+      options_.Q_0.size() == 0 && options_.lyapunov_q0 == "balanced" ? Eigen::MatrixXd(2.0 * SK_p.transpose() * SK_p) : Q_0;
+  gamma_ = SolveLyapunov(SK_p, Q_0_used);
   if (options_.adaptive && !gamma_.ok) {
     throw InputError("", 0, "gains.K_p",
-                     "Gamma K_p + K_p^T Gamma = Q_0 (eq. 42) has no positive definite solution (" + gamma_.message +
-                         "): the eigenvalues of K_p need positive real parts");
+                     "Gamma S K_p + (S K_p)^T Gamma = Q_0 (eq. 42) has no positive definite solution (" +
+                         gamma_.message + "): the eigenvalues of S K_p need positive real parts (S = " +
+                         (options_.high_frequency_gain_signs == "diagonal" ? "the signs of diag K_p" : "I") + ")");
   }
-  P_ = gamma_.ok ? Eigen::MatrixXd(gamma_.X.inverse()) : Eigen::MatrixXd::Zero(m_, m_);
+  P_ = gamma_.ok ? Eigen::MatrixXd(gamma_.X.inverse() * signs_.asDiagonal()) : Eigen::MatrixXd::Zero(m_, m_);
 
   y_p_ = Eigen::VectorXd::Zero(p_);
   z_p_ = r_m_ = z_m_ = e1_ = v_ = pe_ = wc_out_ = Eigen::VectorXd::Zero(m_);
@@ -243,6 +263,7 @@ nlohmann::json PolePlacementController::ParametersJson() const {
   j["adapting"] = adapting();
   if (std::isfinite(stopped_at_s_)) j["adaptation_stopped_at_s"] = stopped_at_s_;
   j["P"] = MatrixToJson(P_);
+  j["high_frequency_gain_signs"] = VectorToJson(signs_);
   j["gamma_lyapunov_residual"] = gamma_.residual;
   return j;
 }

@@ -40,7 +40,10 @@ struct PolePlacementOptions {
   double w_a_pole_rad_s = 1.0;      ///< a of W_a(s) = 1/(s + a), 1/s (relative degree 2)
   double controller_period_s = 0.01;  ///< filters are discretized for this period, s
   double adaptation_gain = 1.0;     ///< gamma, scales P = Gamma^-1 (1)
-  Eigen::MatrixXd Q_0;              ///< eq. 42, m x m symmetric > 0 (empty: identity)
+  Eigen::MatrixXd Q_0;              ///< eq. 42, m x m symmetric > 0 (empty: see lyapunov_q0)
+  /// Q_0 when not given: "identity" (the paper) or "balanced" = 2 (S K_p)^T (S K_p), which
+  /// makes P S K_p = I for a symmetric S K_p (equal adaptation rates across channels).
+  std::string lyapunov_q0 = "identity";
   /// Per-column scaling of the adaptation gain: entry 0 for d_hat, then the 2 m nu columns of
   /// Theta_c (empty: all 1). Lets d_hat adapt faster than the feedback gains.
   Eigen::VectorXd column_gains;
@@ -56,6 +59,9 @@ struct PolePlacementOptions {
   /// (threshold 0: never).
   double stop_error_threshold = 0.0;
   double stop_error_hold_s = 5.0;
+  /// "diagonal": eq. 42 is solved for S K_p with S = diag(sign K_p,ii) and the law uses
+  /// S e_1 (the sign information of each channel, see pole_placement.cc); "none": S = I.
+  std::string high_frequency_gain_signs = "diagonal";
   /// r_m = command_gain (z_c - T y0) (empty: diag(pi_i(0)) for unit DC gain).
   Eigen::MatrixXd command_gain;
 
@@ -98,7 +104,7 @@ class PolePlacementController : public Controller {
   /// Theta_bar = [d_hat, Theta_c], m x (1 + 2 m nu).
   const Eigen::MatrixXd& theta_bar() const { return theta_; }
   const Eigen::MatrixXd& initial_theta_bar() const { return theta_0_; }
-  /// P = Gamma^-1 of eq. 41 and the Lyapunov solution of eq. 42.
+  /// P = Gamma^-1 S of eq. 41 and the Lyapunov solution of eq. 42 (for S K_p).
   const Eigen::MatrixXd& adaptation_matrix() const { return P_; }
   const LyapunovSolution& gamma_solution() const { return gamma_; }
   const Eigen::VectorXd& last_error() const { return e1_; }
@@ -118,6 +124,7 @@ class PolePlacementController : public Controller {
   LyapunovSolution gamma_;
   Eigen::MatrixXd P_, theta_0_, theta_, theta_dot_;
   Eigen::VectorXd column_gains_;
+  Eigen::VectorXd signs_;  ///< S of eq. 42 (see high_frequency_gain_signs)
   double w_a_phi_ = 0.0, w_a_gamma_ = 0.0, period_s_ = 0.0;
   bool adaptation_enabled_ = true, auto_stopped_ = false;
   double below_threshold_s_ = 0.0, stopped_at_s_ = std::numeric_limits<double>::quiet_NaN();

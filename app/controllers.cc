@@ -46,6 +46,8 @@ adapt::PolePlacementOptions ReadPolePlacementOptions(const ConfigNode* node, boo
   o.stop_time_s = node->GetInRange("stop_time", o.stop_time_s, 0.0, std::numeric_limits<double>::infinity(), "s");
   o.stop_error_threshold = node->GetInRange("stop_error_threshold", o.stop_error_threshold, 0.0, 1e9, ">= 0");
   o.stop_error_hold_s = node->GetInRange("stop_error_hold", o.stop_error_hold_s, 0.0, 1e9, "s");
+  o.lyapunov_q0 = node->GetChoice("lyapunov_q0", {"identity", "balanced"}, o.lyapunov_q0);
+  o.high_frequency_gain_signs = node->GetChoice("high_frequency_gain_signs", {"diagonal", "none"}, o.high_frequency_gain_signs);
   if (trim_gain != 1.0) o.column_gains = Eigen::VectorXd::Constant(1, trim_gain);  // expanded in Build
   return o;
 }
@@ -164,8 +166,12 @@ std::unique_ptr<adapt::Controller> MakePointController(const ControllerSpec& spe
       options.column_gains = Eigen::VectorXd::Ones(1 + 2 * gains.num_channels() * gains.nu);
       options.column_gains[0] = trim_gain;
     }
-    inner = std::make_unique<adapt::PolePlacementController>(gains, options, SignalLayout(tracked),
-                                                             model.num_outputs(), plant.num_inputs());
+    try {
+      inner = std::make_unique<adapt::PolePlacementController>(gains, options, SignalLayout(tracked),
+                                                               model.num_outputs(), plant.num_inputs());
+    } catch (const InputError& error) {
+      throw spec.node.Error("", error.key() + ": " + error.problem());
+    }
     measurement.C_d = model.C;
     measurement.tracked = SignalLayout(tracked);
     measurement.M_t = T;

@@ -239,6 +239,18 @@ ScenarioSetup ReadScenarioSetup(const ConfigNode& config, const std::string& onl
     ControllerSpec spec = ReadControllerSpec(name, controllers.Child(name), context);  // all are checked
     if (only.empty() || name == only) setup.controllers.push_back(std::move(spec));
   }
+  {
+    std::vector<std::string> files;
+    for (const auto& name : controllers.Keys()) {
+      const ConfigNode node = controllers.Child(name);
+      if (!node.IsMap() || !node.Has("design")) continue;
+      const std::string file = node.Child("design").Get<std::string>("gain_file", "gains_" + name + ".json");
+      if (std::find(files.begin(), files.end(), file) != files.end()) {
+        throw node.Child("design").Error("gain_file", "'" + file + "' is already written by another controller");
+      }
+      files.push_back(file);
+    }
+  }
   if (!only.empty() && setup.controllers.empty()) {
     throw controllers.Error("", "no controller named '" + only + "' (--controller)");
   }
