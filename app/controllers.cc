@@ -192,7 +192,13 @@ std::unique_ptr<adapt::Controller> MakePointController(const ControllerSpec& spe
       gains.Q = Need(point, "Q").values;
       gains.A_m = Need(point, "A_m").values;
       gains.B_m = Need(point, "B_m").values;
-      gains.N_r = Need(point, "N_r").values;
+      const design::GainMatrix* N_r = point.Find("N_r");
+      if (N_r == nullptr) {
+        throw spec.node.Child("design").Error(
+            "lq", "no command prefilter N_r for the tracked outputs (their DC gain is singular: e.g. a rate such as "
+                  "r with its angle psi in the state); track other outputs");
+      }
+      gains.N_r = N_r->values;
       gains.C_t = C_t;
       gains.state_output_indices = identity;
       gains.input_indices = input_indices;

@@ -1,85 +1,78 @@
-# Paper task 1 (sec. IV.B, figs. 3-4): steps in forward speed between 28 and 40 ft/s on the
-# longitudinal helicopter (lateral-directional states held at trim, no actuator dynamics),
-# simulated with mass and Iyy 20 % above the design model. Full state measured (the paper's
-# LQ "assuming full state access"). Adaptation stops at 320 s.
-# Controllers: LQ (eq. 44 fixed, d_hat = 0), the full-state adaptive law of eqs. 44-47 with
-# the trim estimate d_hat, and dynamic inversion with integral action.
-# The README main job (scripts/main_job.sh) runs this file with `heliadapt pipeline`.
+# The README main job (scripts/main_job.sh): the whole pipeline on the default helicopter
+# (X-Cell 60 class) at hover, the paper's method end to end. Trim at hover (1000 m, out of
+# ground effect), exact linearization (14 states), coprime MFD of the blended outputs of
+# method.md step 5 with the precompensator W_c, Bezout pole placement (eq. 43) for the
+# adaptive controller's initial parameters, then the augmented adaptive pole placement
+# (eqs. 34-42, relative degree 2 with W_a) against the fixed pole placement and the full-state
+# LQ, flown on the nonlinear helicopter with 20 % more mass than designed: vertical-speed steps
+# of 5 ft/s (climb), the other tracked outputs held, adaptation stopped at 80 s.
 # Run: heliadapt pipeline --config examples/pipeline_helicopter.yaml --out out
 model: {params: xcell60}
 plant:
   params: xcell60
-  perturb: {m_e: {scale: 1.2}, Iyy: {scale: 1.2}}
+  perturb: {m_e: {scale: 1.2}}
 trim:
   maneuver:
-    kind: straight
-    forward: {value: 28, unit: ft/s}
-    altitude: {value: 1000, unit: m}   # out of ground effect
+    kind: hover
+    psi: {value: 0, unit: deg}
+    altitude: {value: 1000, unit: m}
 linearize:
-  reduce:
-    subset: longitudinal
-    minimal: {mode: check, tol: 1.0e-10}
-  outputs: [u, w, q, theta, Omega]
+  reduce: {minimal: {mode: check, tol: 1.0e-10}}
+mfd:
+  postcompensator:                      # z = T y (eq. 32), minimum phase over +-20 % mass
+    - {name: z_p, terms: {p: 1.0, phi: 1.0, v: 0.1}}
+    - {name: z_q, terms: {q: 1.0, theta: 1.0, u: -0.1}}
+    - {name: z_r, terms: {r: 1.0, psi: 1.0}}
+    - w
+    - Omega
 simulation:
   plant_step: 0.001
   controller_rate: 100
   trace_interval: 0.05
-  measure: all_states
-  hold_states: [v, p, r, b1, b1_fb]   # longitudinal dynamics only (paper tasks 1-2)
+  measure: all_states                   # LQ needs the full state; the pole placements use T y only
 scenario:
-  name: task1_forward_steps_20pct
+  name: hover_vertical_steps_20pct
   description: >-
-    Paper task 1: forward-speed steps 28 <-> 40 ft/s every 60 s, +20 % mass and Iyy,
-    adaptation stopped at 320 s.
-  duration: 500
-  adaptation_stop: 320
+    Hover, vertical-speed steps 0 <-> 5 ft/s climb every 20 s, +20 % mass, adaptation
+    stopped at 80 s; adaptive pole placement against fixed pole placement and LQ.
+  duration: 120
+  adaptation_stop: 80
   commands:
-    u: {unit: ft/s, initial: 28, steps: [[20, 40], [80, 28], [140, 40], [200, 28], [260, 40], [320, 28], [380, 40], [440, 28]]}
+    w: {unit: ft/s, initial: 0, steps: [[10, -5], [30, 0], [50, -5], [70, 0], [90, -5], [110, 0]]}
   phases:
-    - {name: first_steps, start: 0, end: 140}
-    - {name: adapting, start: 0, end: 320}
-    - {name: after_stop, start: 320, end: 500}
+    - {name: adapting, start: 0, end: 80}
+    - {name: after_stop, start: 80, end: 120}
   plots:
-    - {y: u, unit: ft/s}
-    - {y: a1, unit: deg, window: [0, 180]}
+    - {y: z_q}
+    - {y: Omega}
   claims:
-    - {text: "steady-state bias reduced against LQ (paper: by up to 95 %)", metric: steady_state_error, output: u,
-       phase: after_stop, controller: full_state_adaptive, baseline: lq, paper: "up to 95 %"}
-    - {text: "steady-state bias reduced against LQ while adapting", metric: steady_state_error, output: u,
-       phase: adapting, controller: full_state_adaptive, baseline: lq, paper: "up to 95 %"}
-    - {text: "smaller overshoot than DI with integrators after the first steps (paper: DI up to 10 %)", metric: overshoot,
-       output: u, phase: after_stop, controller: full_state_adaptive, baseline: di, paper: "DI 10 %, adaptive none"}
-    - {text: "shorter settling than DI with integrators (paper: DI > 40 s)", metric: settling_time, output: u,
-       phase: after_stop, controller: full_state_adaptive, baseline: di, paper: "DI > 40 s"}
+    - {text: "steady-state bias in w reduced against the fixed pole placement (after the stop)",
+       metric: steady_state_error, output: w, phase: after_stop, controller: adaptive, baseline: fixed_pp,
+       paper: "task 3: adaptive better than fixed, learned after the stop"}
+    - {text: "steady-state bias in w reduced against LQ (after the stop)", metric: steady_state_error, output: w,
+       phase: after_stop, controller: adaptive, baseline: lq, paper: "up to 95 % (task 1)"}
 controllers:
+  adaptive:
+    design: &bezout_hover
+      kind: bezout
+      bezout:
+        nu: 5                           # one above the observability index (docs/design.md)
+        filter_poles: [-5.0, -6.0, -7.0, -8.0, -9.0, -10.0]
+        reference_model: hermite        # W_m = H_p = diag(1/pi_i), pi_i = (s + 1.5)(s + 2)
+        hermite_poles: [-1.5, -2.0, -2.5]
+    adaptation:
+      gain: 1.0
+      relative_degree: 2                # H_p has degree 2 after W_c: the W_a extension (eq. 37)
+      w_a_pole: 1.0
+      normalization: 1.0
+      lyapunov_q0: balanced
+  fixed_pp:
+    design: *bezout_hover
   lq:
     design:
       kind: lq
       lq:
         # Bryson's rule: 1 / (acceptable excursion)^2 per state and input (SI units)
-        state_weights: {u: 1.0, w: 1.0, q: 4.0, theta: 25.0, Omega: 0.01, a1: 1.0, a1_fb: 1.0}
-        input_weights: {U_pcyc: 400.0, U_col: 400.0, U_thr: 25.0}
-        tracked_outputs: [u, w, Omega]
-  full_state_adaptive:
-    design:
-      kind: lq
-      lq:
-        # Bryson's rule: 1 / (acceptable excursion)^2 per state and input (SI units)
-        state_weights: {u: 1.0, w: 1.0, q: 4.0, theta: 25.0, Omega: 0.01, a1: 1.0, a1_fb: 1.0}
-        input_weights: {U_pcyc: 400.0, U_col: 400.0, U_thr: 25.0}
-        tracked_outputs: [u, w, Omega]
-    adaptation: {gamma_K: 0.001, gamma_d: 0.01}
-  di:
-    design:
-      kind: dynamic_inversion
-      dynamic_inversion:
-        tracked_outputs: [u, w, Omega]
-        # u is inverted through the pitch attitude (degree 4: pitch cyclic -> flapping -> q ->
-        # theta -> u), the classical helicopter speed loop. At its structural degree 1 only the
-        # collective's thrust tilt reaches u_dot and L is singular; at degree 2 (through the
-        # flapping alone) the zero dynamics are unstable (+1.1 1/s); see docs/design.md.
-        relative_degrees: {u: 4}
-        poles:
-          u: [-0.8, -1.0, -1.2, -1.4, -1.6]
-          w: [-1.0, -1.5]
-          Omega: [-2.0, -2.5]
+        state_weights: {default: 1.0, phi: 25.0, theta: 25.0, psi: 4.0, p: 4.0, q: 4.0, r: 4.0, Omega: 0.01}
+        input_weights: {U_rcyc: 400.0, U_pcyc: 400.0, U_ped: 100.0, U_col: 400.0, U_thr: 25.0}
+        tracked_outputs: [u, v, w, psi, Omega]

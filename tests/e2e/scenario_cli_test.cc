@@ -101,11 +101,21 @@ TEST(ScenarioCli, PipelineWritesEveryStage) {
   const CliResult r = RunCli({"pipeline", "--config", SourcePath("examples/pipeline_helicopter.yaml"), "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* file : {"trim.json", "linearize.json", "mfd.json", "design.json", "compare.json", "pipeline.json",
-                           "report.md", "gains_lq.json", "gains_full_state_adaptive.json", "gains_di.json"}) {
+                           "report.md", "gains_adaptive.json", "gains_fixed_pp.json", "gains_lq.json", "plots/w.svg",
+                           "traces/adaptive.csv"}) {
     EXPECT_TRUE(fs::exists(out + "/" + file)) << file;
   }
   EXPECT_EQ(Report(out + "/trim.json")["ok"], true);
   EXPECT_EQ(Report(out + "/design.json")["controllers"].size(), 3u);
+  // The paper's method on the nonlinear helicopter with 20 % more mass: the adaptive pole
+  // placement removes most of the fixed design's vertical-speed bias and keeps it removed
+  // after adaptation stops (measured 0.050 vs 1.13 m/s).
+  const auto compare = Report(out + "/compare.json");
+  const auto bias = [&](const char* name) {
+    return compare["controllers"][name]["phases"][1]["metrics"]["w"]["steady_state_error"].get<double>();
+  };
+  EXPECT_LT(bias("adaptive"), 0.2 * bias("fixed_pp"));
+  EXPECT_EQ(compare["controllers"]["adaptive"]["num_parameters"], 250);  // m = 5, nu = 5: 2 m^2 nu
   fs::remove_all(out);
 }
 
