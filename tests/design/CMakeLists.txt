@@ -2,3 +2,8 @@
 heliadapt_add_test(design_test
   SOURCES riccati_test.cc bezout_test.cc gain_file_test.cc dynamic_inversion_test.cc cli_test.cc
   LIBS heliadapt::design)
+# Gain files of the shipped Bezout examples loaded into the fixed controller (adapt) and closed
+# around the design's linear model.
+heliadapt_add_test(design_closed_loop_test
+  SOURCES closed_loop_gain_file_cli_test.cc
+  LIBS heliadapt::adapt)

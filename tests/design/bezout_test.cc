@@ -101,7 +101,14 @@ TEST(Bezout, UnderdeterminedGivesMinimumNormAndCorrectLoop) {
       }
     }
   }
-  const Eigen::MatrixXd X_ref = M.completeOrthogonalDecomposition().solve(F);
+  // SolveBezout equilibrates (rows to unit norm, then columns) and returns the minimum-norm
+  // solution of the equilibrated unknowns Y = D_c^-1 X: the same definition here.
+  const Eigen::VectorXd row_scale = M.rowwise().norm().cwiseInverse();
+  const Eigen::MatrixXd M_rows = row_scale.asDiagonal() * M;
+  const Eigen::VectorXd col_scale = M_rows.colwise().norm().cwiseInverse().transpose();
+  const Eigen::MatrixXd X_ref =
+      col_scale.asDiagonal() *
+      (M_rows * col_scale.asDiagonal()).completeOrthogonalDecomposition().solve(row_scale.asDiagonal() * F);
   Eigen::MatrixXd X(cols, m);
   X << solution.controller.C[0].transpose(), solution.controller.D[0].transpose(), solution.controller.D[1].transpose();
   EXPECT_MATRIX_NEAR(X, X_ref, 1e-11, 1e-11);

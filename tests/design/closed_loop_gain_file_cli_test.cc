@@ -1,0 +1,126 @@
+// The gain files of the shipped Bezout / fixed pole-placement examples, loaded the way the
+// simulations load them (adapt::PolePlacementGainsFromGainPoint into a fixed
+// adapt::PolePlacementController), closed around the linear model the design used (from
+// design.json), sampled at 1 kHz with an exact zero-order hold of the plant: z = T y must
+// follow z_m = H_p r_m for a small command step. If this loop is not stable on the linear
+// model, the nonlinear simulations of the same operating point cannot work.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "adapt/filters.h"
+#include "adapt/gains.h"
+#include "adapt/pole_placement.h"
+#include "design/gain_file.h"
+#include "tests/support/cli_runner.h"
+
+namespace heliadapt::design {
+namespace {
+
+using heliadapt::testing::MakeTempDir;
+using heliadapt::testing::ReadText;
+using heliadapt::testing::RunCli;
+using heliadapt::testing::SourcePath;
+
+Eigen::MatrixXd MatrixFromJson(const nlohmann::json& j) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(j.size()), static_cast<Eigen::Index>(j.empty() ? 0 : j[0].size()));
+  for (std::size_t i = 0; i < j.size(); ++i)
+    for (std::size_t k = 0; k < j[i].size(); ++k) m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = j[i][k];
+  return m;
+}
+
+struct StepResult {
+  double max_tracking_error = 0.0;    ///< max_t max_i |z_i - z_m,i|
+  double final_tracking_error = 0.0;  ///< at the end of the run
+  double max_reference = 0.0;         ///< max_t max_i |z_m,i| (the step's size seen in z_m)
+  double final_state_norm = 0.0;
+  bool finite = true;
+};
+
+/// Designs with `example`, then runs the fixed controller on the design's linear model with a
+/// step of `step` in command channel `channel` at t = 0.5 s, for `duration_s`.
+StepResult RunStep(const std::string& example, const std::string& gain_file_name, int channel, double step,
+                   double duration_s) {
+  const std::string out = MakeTempDir("design_closed_loop");
+  const auto result = RunCli({"design", "--config", SourcePath(example), "--out", out});
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  StepResult step_result;
+  if (result.exit_code != 0) {
+    step_result.finite = false;
+    return step_result;
+  }
+  const nlohmann::json report = nlohmann::json::parse(ReadText(out + "/design.json"));
+  const nlohmann::json& lm = report["linear_model"];
+  const Eigen::MatrixXd A = MatrixFromJson(lm["A"]), B = MatrixFromJson(lm["B"]), C = MatrixFromJson(lm["C"]);
+  const GainFile file = LoadGainFile(out + "/" + gain_file_name);
+  adapt::PolePlacementGains gains = adapt::PolePlacementGainsFromGainPoint(file, file.points[0], gain_file_name);
+  const int m = gains.num_channels(), n = static_cast<int>(A.rows()), p = static_cast<int>(C.rows());
+  std::vector<SignalInfo> tracked;
+  for (int i = 0; i < m; ++i) tracked.push_back({"z" + std::to_string(i + 1), "", "tracked"});
+  adapt::PolePlacementOptions options;
+  options.adaptive = false;
+  const double dt = 1e-3;
+  options.controller_period_s = dt;
+  // Deviation coordinates: y0 = 0 (gains.y0 empty), U0 = the trim input from the file.
+  const Eigen::VectorXd u0 = gains.u0;
+  adapt::PolePlacementController controller(gains, options, SignalLayout(tracked), p, static_cast<int>(B.cols()));
+  EXPECT_EQ(controller.num_parameters(), 2 * m * m * gains.nu);
+  Eigen::MatrixXd Phi, Gamma;
+  adapt::ZohDiscretize(A, B, dt, &Phi, &Gamma);
+  const Eigen::MatrixXd& T = gains.postcompensator;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), u(B.cols()), command = Eigen::VectorXd::Zero(m);
+  const int steps = static_cast<int>(std::lround(duration_s / dt));
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * dt;
+    command.setZero();
+    if (t >= 0.5) command[channel] = step;
+    const Eigen::VectorXd y = C * x;
+    controller.Update(t, dt, y, command, &u);
+    const Eigen::VectorXd z = T * y, z_m = controller.ReferenceOutputs();
+    const double error = (z - z_m).cwiseAbs().maxCoeff();
+    step_result.max_tracking_error = std::max(step_result.max_tracking_error, error);
+    step_result.final_tracking_error = error;
+    step_result.max_reference = std::max(step_result.max_reference, z_m.cwiseAbs().maxCoeff());
+    x = Phi * x + Gamma * (u - u0);
+    if (!x.allFinite()) {
+      step_result.finite = false;
+      break;
+    }
+  }
+  step_result.final_state_norm = x.norm();
+  std::filesystem::remove_all(out);
+  return step_result;
+}
+
+void ExpectTracks(const StepResult& r, double step) {
+  ASSERT_TRUE(r.finite);
+  std::cout << "step " << step << ": max |z - z_m| " << r.max_tracking_error << ", final " << r.final_tracking_error
+            << ", max |z_m| " << r.max_reference << ", final |x| " << r.final_state_norm << "\n";
+  // z_m reaches the step (unit DC gain of G H_p), z stays within 2 % of the step of z_m all the
+  // time (sample-and-hold of y at 1 kHz is the only mismatch against the continuous design).
+  EXPECT_NEAR(r.max_reference, std::abs(step), 0.05 * std::abs(step));
+  EXPECT_LT(r.max_tracking_error, 0.02 * std::abs(step));
+  EXPECT_LT(r.final_tracking_error, 0.005 * std::abs(step));
+}
+
+TEST(DesignClosedLoop, FixedPpHoverGainFileTracksHpOnTheLinearModel) {
+  for (int channel : {0, 3, 4}) {
+    SCOPED_TRACE("channel " + std::to_string(channel));
+    const StepResult r = RunStep("examples/design_fixed_pp_hover.yaml", "gains_fixed_pp_hover.json", channel, 0.01, 8.0);
+    ExpectTracks(r, 0.01);
+  }
+}
+
+// The adaptive controller's initial gains (kind bezout) serve the fixed controller as well.
+TEST(DesignClosedLoop, BezoutHoverGainFileServesTheFixedController) {
+  const StepResult r = RunStep("examples/design_bezout_hover.yaml", "gains_bezout_hover.json", 1, 0.01, 8.0);
+  ExpectTracks(r, 0.01);
+}
+
+}  // namespace
+}  // namespace heliadapt::design
