@@ -97,15 +97,15 @@ StepResult RunStep(const std::string& example, const std::string& gain_file_name
   return step_result;
 }
 
-void ExpectTracks(const StepResult& r, double step) {
+void ExpectTracks(const StepResult& r, double step, double max_fraction = 0.02, double final_fraction = 0.005) {
   ASSERT_TRUE(r.finite);
   std::cout << "step " << step << ": max |z - z_m| " << r.max_tracking_error << ", final " << r.final_tracking_error
             << ", max |z_m| " << r.max_reference << ", final |x| " << r.final_state_norm << "\n";
   // z_m reaches the step (unit DC gain of G H_p), z stays within 2 % of the step of z_m all the
   // time (sample-and-hold of y at 1 kHz is the only mismatch against the continuous design).
   EXPECT_NEAR(r.max_reference, std::abs(step), 0.05 * std::abs(step));
-  EXPECT_LT(r.max_tracking_error, 0.02 * std::abs(step));
-  EXPECT_LT(r.final_tracking_error, 0.005 * std::abs(step));
+  EXPECT_LT(r.max_tracking_error, max_fraction * std::abs(step));
+  EXPECT_LT(r.final_tracking_error, final_fraction * std::abs(step));
 }
 
 TEST(DesignClosedLoop, FixedPpHoverGainFileTracksHpOnTheLinearModel) {
@@ -120,6 +120,18 @@ TEST(DesignClosedLoop, FixedPpHoverGainFileTracksHpOnTheLinearModel) {
 TEST(DesignClosedLoop, BezoutHoverGainFileServesTheFixedController) {
   const StepResult r = RunStep("examples/design_bezout_hover.yaml", "gains_bezout_hover.json", 1, 0.01, 8.0);
   ExpectTracks(r, 0.01);
+}
+
+// Task 3 (7.5 ft/s climb, throttle held: 4 of the 5 inputs, rigid-body + flapping model).
+// Looser than hover (measured max 3.8 %, final 0.77 % of the step at 8 s): the slowest
+// closed-loop pole is the cancelled zero at -0.17 1/s, so the sampling mismatch decays slowly.
+TEST(DesignClosedLoop, Task3GainFilesTrackHpOnTheLinearModel) {
+  for (int channel : {0, 3}) {
+    SCOPED_TRACE("channel " + std::to_string(channel));
+    ExpectTracks(RunStep("examples/design_fixed_pp_task3.yaml", "gains_fixed_pp_task3.json", channel, 0.01, 8.0), 0.01,
+                 0.05, 0.01);
+  }
+  ExpectTracks(RunStep("examples/design_bezout_task3.yaml", "gains_bezout_task3.json", 1, 0.01, 8.0), 0.01, 0.05, 0.01);
 }
 
 }  // namespace
