@@ -23,6 +23,7 @@
 #include "core/version.h"
 #include "design/design.h"
 #include "design/gain_file.h"
+#include "design/mat_export.h"
 #include "heli_model/model_factory.h"
 #include "linearize/linearize.h"
 #include "mfd/mfd.h"
@@ -43,6 +44,7 @@ void RegisterDesignCommand(CLI::App& app, int* exit_code) {
       Sections sections = ReadSections(config, true);
       const ConfigNode design_node = config.Child("design");
       const std::string gain_file_name = design_node.Get<std::string>("gain_file", "gains.json");
+      const std::string mat_file_name = design_node.Get<std::string>("mat_file", "");
       const bool scheduled = sections.trim_point < 0 && trim::ReadTrimSetup(*sections.trim, *plant).schedule;
       if (!scheduled) sections.trim_point = std::max(sections.trim_point, 0);
       std::ostringstream summary;
@@ -128,6 +130,12 @@ void RegisterDesignCommand(CLI::App& app, int* exit_code) {
       design::WriteGainFile(path, gains);
       report["gain_file"] = path.string();
       summary << "gain file: " << path.string();
+      if (!mat_file_name.empty()) {
+        const auto mat_path = context.out_dir / mat_file_name;
+        design::WriteGainFileMat(mat_path, gains);
+        report["mat_file"] = mat_path.string();
+        summary << "\nMATLAB file: " << mat_path.string();
+      }
       return summary.str();
     });
   });

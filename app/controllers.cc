@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/version.h"
 #include "design/gain_file.h"
+#include "design/mat_export.h"
 #include "sim/measurement.h"
 
 namespace heliadapt::app {
@@ -97,7 +98,7 @@ ControllerSpec ReadControllerSpec(const std::string& name, const ConfigNode& nod
   if (std::find(known.begin(), known.end(), name) == known.end()) {
     throw node.Error("", "unknown controller '" + name + "' (known: " + Join(known) + ")");
   }
-  ControllerSpec spec{name, node, std::nullopt, {}, {}, ""};
+  ControllerSpec spec{name, node, std::nullopt, {}, {}, "", ""};
   const double rate = context.controller_rate_hz;
   if (adapt::IsQuadAltitudeController(name)) {
     if (context.design_plant->kind() != "quadrotor") throw node.Error("", "'" + name + "' is a quadrotor altitude law");
@@ -114,6 +115,7 @@ ControllerSpec ReadControllerSpec(const std::string& name, const ConfigNode& nod
   spec.design->bezout.mfd = context.mfd_options;
   spec.design->bezout.postcompensator = context.postcompensator;
   spec.gain_file = design_node.Get<std::string>("gain_file", "gains_" + name + ".json");
+  spec.mat_file = design_node.Get<std::string>("mat_file", "");
   const auto adaptation = node.OptionalChild("adaptation");
   const bool adaptive = name == "adaptive" || name == "full_state_adaptive";
   if (adaptation && !adaptive) throw node.Error("adaptation", "'" + name + "' is a fixed controller");
@@ -270,6 +272,7 @@ BuiltController BuildController(const ControllerSpec& spec, const ControllerCont
   built.design_report = scheduled ? nlohmann::json{{"points", point_reports}} : point_reports.front();
   built.gain_file = out_dir / spec.gain_file;
   design::WriteGainFile(built.gain_file, file);
+  if (!spec.mat_file.empty()) design::WriteGainFileMat(out_dir / spec.mat_file, file);
   const std::string label = built.gain_file.string();
   if (!scheduled) {
     built.controller = MakePointController(spec, context, at, file, file.points.front(), label);

@@ -45,6 +45,7 @@ struct ControllerSpec {
   adapt::PolePlacementOptions pole_placement;    ///< adaptive, fixed_pp
   adapt::FullStateOptions full_state;            ///< full_state_adaptive, lq
   std::string gain_file;                         ///< relative to --out
+  std::string mat_file;                          ///< MATLAB copy of the gain file (empty: none)
 };
 
 /// What the controllers are designed and run with.

@@ -11,6 +11,7 @@ install(FILES
   ${PROJECT_BINARY_DIR}/heliadaptConfigVersion.cmake
   ${PROJECT_SOURCE_DIR}/cmake/FindHeliadaptSPQR.cmake
   ${PROJECT_SOURCE_DIR}/cmake/FindHeliadaptSLICOT.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/FindHeliadaptMatio.cmake
   DESTINATION ${HELIADAPT_CMAKE_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/heli_model/params DESTINATION ${CMAKE_INSTALL_DATADIR}/heliadapt/heli_model)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples DESTINATION ${CMAKE_INSTALL_DATADIR}/heliadapt)

@@ -1,5 +1,5 @@
 # Design: LQ (SLICOT SB02OD), dynamic inversion, Bezout pole placement (SuiteSparse SPQR),
-# gain files and schedules.
+# gain files and schedules, MATLAB .mat export (libmatio).
 heliadapt_add_module(design
   SOURCES
     riccati.cc
@@ -7,7 +7,8 @@ heliadapt_add_module(design
     structure.cc
     bezout.cc
     gain_file.cc
+    mat_export.cc
     dynamic_inversion.cc
     poles_config.cc
     design.cc
-  DEPENDS heliadapt::mfd HeliadaptSPQR::SPQR HeliadaptSLICOT::SLICOT)
+  DEPENDS heliadapt::mfd HeliadaptSPQR::SPQR HeliadaptSLICOT::SLICOT HeliadaptMatio::matio)

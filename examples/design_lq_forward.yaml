@@ -14,6 +14,7 @@ linearize:
 design:
   kind: lq
   gain_file: gains_lq_forward.json
+  mat_file: gains_lq_forward.mat     # optional MATLAB copy (design/mat_export.h)
   lq:
     state_weights: {default: 1.0, u: 10.0, w: 10.0}   # Q_lq diagonal, by state name
     input_weights: {default: 10.0}                     # R_lq diagonal, by input name

@@ -7,3 +7,4 @@ heliadapt_add_test(design_test
 heliadapt_add_test(design_closed_loop_test
   SOURCES closed_loop_gain_file_cli_test.cc
   LIBS heliadapt::adapt)
+heliadapt_add_test(design_mat_test SOURCES mat_export_test.cc LIBS heliadapt::design HeliadaptMatio::matio)
