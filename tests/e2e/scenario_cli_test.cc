@@ -134,5 +134,21 @@ TEST(ScenarioCli, Task2RunsTheGainScheduleAndNamesTheDiFailure) {
   fs::remove_all(out);
 }
 
+TEST(ScenarioCli, Task3AdaptiveRemovesTheVerticalSpeedBias) {
+  const std::string out = MakeTempDir("e2e_task3");
+  const CliResult r = RunCli({"compare", "--config", SourcePath("examples/task3_vertical_steps_20pct.yaml"), "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = Report(out + "/compare.json");
+  const auto after = [&](const char* name, const char* metric) {
+    return report["controllers"][name]["phases"][1]["metrics"]["w"][metric].get<double>();
+  };
+  // Measured: steady-state 0.040 vs 0.894 m/s, rms 0.317 vs 0.927 m/s after the stop at 80 s.
+  EXPECT_LT(after("adaptive", "steady_state_error"), 0.2 * after("fixed_pp", "steady_state_error"));
+  EXPECT_LT(after("adaptive", "rms_error"), 0.6 * after("fixed_pp", "rms_error"));
+  EXPECT_EQ(report["controllers"]["adaptive"]["num_parameters"], 160);  // m = 4, nu = 5
+  EXPECT_EQ(report["controllers"]["fixed_pp"]["num_parameters"], 160);
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace heliadapt::testing
