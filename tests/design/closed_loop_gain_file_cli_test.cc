@@ -43,9 +43,10 @@ struct StepResult {
 };
 
 /// Designs with `example`, then runs the fixed controller on the design's linear model with a
-/// step of `step` in command channel `channel` at t = 0.5 s, for `duration_s`.
+/// step of `step` in command channel `channel` at t = 0.5 s, for `duration_s`, controller and
+/// plant sampled at `dt`.
 StepResult RunStep(const std::string& example, const std::string& gain_file_name, int channel, double step,
-                   double duration_s) {
+                   double duration_s, double dt = 1e-3) {
   const std::string out = MakeTempDir("design_closed_loop");
   const auto result = RunCli({"design", "--config", SourcePath(example), "--out", out});
   EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
@@ -64,7 +65,6 @@ StepResult RunStep(const std::string& example, const std::string& gain_file_name
   for (int i = 0; i < m; ++i) tracked.push_back({"z" + std::to_string(i + 1), "", "tracked"});
   adapt::PolePlacementOptions options;
   options.adaptive = false;
-  const double dt = 1e-3;
   options.controller_period_s = dt;
   // Deviation coordinates: y0 = 0 (gains.y0 empty), U0 = the trim input from the file.
   const Eigen::VectorXd u0 = gains.u0;
@@ -132,6 +132,21 @@ TEST(DesignClosedLoop, Task3GainFilesTrackHpOnTheLinearModel) {
                  0.05, 0.01);
   }
   ExpectTracks(RunStep("examples/design_bezout_task3.yaml", "gains_bezout_task3.json", 1, 0.01, 8.0), 0.01, 0.05, 0.01);
+}
+
+// Task 4 (coordinated turn at 5 ft/s, 2.5 deg/s; 5 inputs, rigid-body + flapping model).
+// At 1 kHz the yaw and w channels leave z_m by up to 10 % / 5 % of the step during the
+// transient (the sample-and-hold of y against the continuous design: at 5 kHz 1.9 % / 1.0 %);
+// the steady error is below 0.1 %.
+TEST(DesignClosedLoop, Task4GainFilesTrackHpOnTheLinearModel) {
+  for (int channel : {0, 2, 3}) {
+    SCOPED_TRACE("channel " + std::to_string(channel));
+    ExpectTracks(RunStep("examples/design_fixed_pp_task4.yaml", "gains_fixed_pp_task4.json", channel, 0.01, 8.0), 0.01,
+                 0.15, 0.005);
+    ExpectTracks(RunStep("examples/design_fixed_pp_task4.yaml", "gains_fixed_pp_task4.json", channel, 0.01, 8.0, 2e-4),
+                 0.01, 0.025, 0.005);
+  }
+  ExpectTracks(RunStep("examples/design_bezout_task4.yaml", "gains_bezout_task4.json", 1, 0.01, 8.0), 0.01);
 }
 
 }  // namespace
