@@ -143,6 +143,27 @@ PolePlacementGains PolePlacementGainsFromGainPoint(const design::GainFile& file,
   return gains;
 }
 
+PolePlacementGains PolePlacementGainsFromGainPoint(const design::GainFile& file, const design::GainPoint& point,
+                                                   const std::string& file_label, const SignalLayout& plant_inputs,
+                                                   const Eigen::VectorXd& plant_u0) {
+  PolePlacementGains gains = PolePlacementGainsFromGainPoint(file, point, file_label);
+  if (plant_u0.size() != static_cast<Eigen::Index>(plant_inputs.size())) {
+    throw InputError(file_label, 0, "plant_u0", "needs one trim value per plant input");
+  }
+  if (static_cast<int>(point.inputs.size()) != gains.num_channels()) {
+    throw InputError(file_label, 0, "inputs", "the gain point names " + std::to_string(point.inputs.size()) +
+                                                  " inputs for " + std::to_string(gains.num_channels()) + " channels");
+  }
+  gains.input_indices.clear();
+  for (std::size_t i = 0; i < point.inputs.size(); ++i) {
+    const int index = plant_inputs.Find(point.inputs[i].name);
+    if (index < 0) throw InputError(file_label, 0, "inputs", "'" + point.inputs[i].name + "' is not a plant input");
+    gains.input_indices.push_back(index);
+  }
+  gains.u0 = plant_u0;
+  return gains;
+}
+
 std::string FullStateGains::Validate() const {
   const int m = num_channels(), n = num_states();
   if (m < 1 || n < 1) return "K: must be m x n, non-empty";

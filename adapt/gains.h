@@ -60,6 +60,15 @@ PolePlacementGains PolePlacementGainsFromBezout(const design::BezoutSolution& so
 PolePlacementGains PolePlacementGainsFromGainPoint(const design::GainFile& file, const design::GainPoint& point,
                                                    const std::string& file_label);
 
+/// The same for a plant with more inputs than the design drove (paper task 3: 4 of 5 inputs,
+/// the throttle held): input_indices are the gain point's input names looked up in
+/// `plant_inputs`, and u0 = plant_u0 (every plant input at its trim value; the inputs the
+/// controller does not drive stay there). Throws InputError when a name is not a plant input
+/// or plant_u0 has the wrong size.
+PolePlacementGains PolePlacementGainsFromGainPoint(const design::GainFile& file, const design::GainPoint& point,
+                                                   const std::string& file_label, const SignalLayout& plant_inputs,
+                                                   const Eigen::VectorXd& plant_u0);
+
 /// u_p = Q (K x_p + r_m + d_hat) with the reference model xdot_m = A_m x_m + B_m r_m (eq. 44),
 /// r_m = N_r (y_c - C_t x0) for the tracked outputs y_t = C_t x.
 struct FullStateGains {

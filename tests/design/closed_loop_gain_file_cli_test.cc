@@ -16,6 +16,7 @@
 #include "adapt/filters.h"
 #include "adapt/gains.h"
 #include "adapt/pole_placement.h"
+#include "core/error.h"
 #include "design/gain_file.h"
 #include "tests/support/cli_runner.h"
 
@@ -132,6 +133,39 @@ TEST(DesignClosedLoop, Task3GainFilesTrackHpOnTheLinearModel) {
                  0.05, 0.01);
   }
   ExpectTracks(RunStep("examples/design_bezout_task3.yaml", "gains_bezout_task3.json", 1, 0.01, 8.0), 0.01, 0.05, 0.01);
+}
+
+// Task 3's gains drive 4 of the 5 plant inputs: loaded with the plant's input layout, the
+// controller writes U_rcyc .. U_col and holds U_thr at its trim value.
+TEST(DesignClosedLoop, Task3GainFileHoldsTheThrottle) {
+  const std::string out = MakeTempDir("design_task3_inputs");
+  const auto result = RunCli({"design", "--config", SourcePath("examples/design_fixed_pp_task3.yaml"), "--out", out});
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const GainFile file = LoadGainFile(out + "/gains_fixed_pp_task3.json");
+  const GainPoint& point = file.points[0];
+  ASSERT_EQ(point.inputs.size(), 4u);
+  std::vector<SignalInfo> plant_inputs = point.inputs.signals();
+  plant_inputs.push_back({"U_thr", "1", "throttle (held)"});
+  Eigen::VectorXd plant_u0(5);
+  plant_u0 << point.u0, 0.7;
+  adapt::PolePlacementGains gains = adapt::PolePlacementGainsFromGainPoint(
+      file, point, "gains_fixed_pp_task3.json", SignalLayout(plant_inputs), plant_u0);
+  EXPECT_EQ(gains.input_indices, (std::vector<int>{0, 1, 2, 3}));
+  adapt::PolePlacementOptions options;
+  options.adaptive = false;
+  options.controller_period_s = 1e-3;
+  std::vector<SignalInfo> tracked;
+  for (int i = 0; i < 4; ++i) tracked.push_back({"z" + std::to_string(i + 1), "", "tracked"});
+  const int p = static_cast<int>(gains.postcompensator.cols());
+  adapt::PolePlacementController controller(gains, options, SignalLayout(tracked), p, 5);
+  Eigen::VectorXd u(5), command = Eigen::VectorXd::Zero(4), y = Eigen::VectorXd::Zero(p);
+  command[3] = 0.01;
+  for (int k = 0; k < 100; ++k) controller.Update(k * 1e-3, 1e-3, y, command, &u);
+  EXPECT_EQ(u[4], 0.7);
+  EXPECT_GT((u.head(4) - point.u0).norm(), 0.0);
+  EXPECT_THROW(adapt::PolePlacementGainsFromGainPoint(file, point, "f", SignalLayout(plant_inputs), plant_u0.head(4)),
+               InputError);
+  std::filesystem::remove_all(out);
 }
 
 // Task 4 (coordinated turn at 5 ft/s, 2.5 deg/s; 5 inputs, rigid-body + flapping model).
