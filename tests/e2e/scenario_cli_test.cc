@@ -78,8 +78,12 @@ TEST(ScenarioCli, BadControllerAndCommandKeysAreBadInput) {
 TEST(ScenarioCli, QuadrotorMassStepsAndTheInfeasibleMass) {
   const std::string out = MakeTempDir("e2e_quad");
   const CliResult ok = RunCli({"compare", "--config", SourcePath("examples/quad_mass_1.5.yaml"), "--out", out});
-  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  // The pole placements diverge under the mass step (motor commands beyond their limit wind
+  // up the loop, docs/scenarios.md): a numerical failure, with the seed's laws reported.
+  ASSERT_EQ(ok.exit_code, 3) << ok.err;
   const auto report = Report(out + "/compare.json");
+  EXPECT_EQ(report["controllers"]["adaptive"]["diverged"], true);
+  EXPECT_GT(report["controllers"]["adaptive"]["divergence"]["time_s"].get<double>(), 0.0);
   for (const char* name : {"cascade", "mit_mrac", "spr_mrac", "modified_mrac"}) {
     const double lowest = report["controllers"][name]["lowest_altitude_m"].get<double>();
     EXPECT_GT(lowest, 1.2) << name;
@@ -87,6 +91,12 @@ TEST(ScenarioCli, QuadrotorMassStepsAndTheInfeasibleMass) {
   }
   EXPECT_GT(report["controllers"]["modified_mrac"]["lowest_altitude_m"].get<double>(),
             report["controllers"]["cascade"]["lowest_altitude_m"].get<double>());
+  const CliResult climb = RunCli({"compare", "--config", SourcePath("examples/quad_climb_1x.yaml"), "--out", out});
+  ASSERT_EQ(climb.exit_code, 0) << climb.err;
+  const auto climbed = Report(out + "/compare.json");
+  for (const char* name : {"cascade", "modified_mrac", "adaptive", "fixed_pp"}) {
+    EXPECT_EQ(climbed["controllers"][name]["diverged"], false) << name;
+  }
   const CliResult heavy = RunCli({"compare", "--config", SourcePath("examples/quad_mass_2.3.yaml"), "--out", out});
   EXPECT_EQ(heavy.exit_code, 3) << heavy.err;
   const auto failed = Report(out + "/compare.json");
