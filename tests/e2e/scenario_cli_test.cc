@@ -160,5 +160,21 @@ TEST(ScenarioCli, Task3AdaptiveRemovesTheVerticalSpeedBias) {
   fs::remove_all(out);
 }
 
+TEST(ScenarioCli, Task4MeasuresThePositionErrorPerCycle) {
+  const std::string out = MakeTempDir("e2e_task4");
+  const CliResult r = RunCli({"compare", "--config", SourcePath("examples/task4_turn_20pct.yaml"), "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = Report(out + "/compare.json");
+  for (const char* name : {"adaptive", "fixed_pp"}) {
+    const auto& c = report["controllers"][name];
+    EXPECT_EQ(c["diverged"], false) << name;
+    ASSERT_EQ(c["position_error"].size(), 4u) << name;
+    EXPECT_GT(c["position_error"][0]["max_ft"].get<double>(), 0.0) << name;
+    EXPECT_EQ(c["num_parameters"], 250) << name;  // m = 5, nu = 5
+  }
+  EXPECT_EQ(report["claims"].size(), 3u);
+  fs::remove_all(out);
+}
+
 }  // namespace
 }  // namespace heliadapt::testing
