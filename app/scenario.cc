@@ -190,9 +190,23 @@ ScenarioSetup ReadScenarioSetup(const ConfigNode& config, const std::string& onl
     }
     setup.sim_plant = std::make_unique<model::HeldStatesPlant>(std::move(setup.sim_plant), held);
   }
-  if (setup.sim_plant->states().Names() != setup.design_plant->states().Names() ||
-      setup.sim_plant->inputs().Names() != setup.design_plant->inputs().Names()) {
-    throw config.Error("plant", "must be the same kind of model as `model:` with the same servos setting");
+  // The simulated plant may add actuator states the design neglected (the paper's tasks 3-4
+  // fly "the complete model with actuator dynamics"): the design's states must come first,
+  // the extra ones must be servo states (NAME_servo, NAME_servo_rate of an input NAME).
+  {
+    const auto sim_names = setup.sim_plant->states().Names(), design_names = setup.design_plant->states().Names();
+    bool ok = setup.sim_plant->inputs().Names() == setup.design_plant->inputs().Names() &&
+              sim_names.size() >= design_names.size() &&
+              std::equal(design_names.begin(), design_names.end(), sim_names.begin());
+    for (std::size_t i = design_names.size(); ok && i < sim_names.size(); ++i) {
+      const std::string& name = sim_names[i];
+      const auto cut = name.rfind("_servo");
+      ok = cut != std::string::npos && setup.sim_plant->inputs().Find(name.substr(0, cut)) >= 0 &&
+           (name.substr(cut) == "_servo" || name.substr(cut) == "_servo_rate");
+    }
+    if (!ok) {
+      throw config.Error("plant", "must be the model of `model:` (same states and inputs), optionally with servos added");
+    }
   }
   setup.scenario = ReadScenario(config);
   setup.sections = ReadSections(config, true);
@@ -204,6 +218,15 @@ ScenarioSetup ReadScenarioSetup(const ConfigNode& config, const std::string& onl
   setup.trim_report = trim_report;
   for (const OperatingModel& at : setup.operating_points) {
     if (!at.ok) throw NumericalFailure(at.failure, at.message);
+  }
+  // The simulation starts at the design trim; added servos sit at the trim input, at rest.
+  setup.sim_x0 = Eigen::VectorXd::Zero(setup.sim_plant->num_states());
+  setup.sim_x0.head(setup.operating().x0.size()) = setup.operating().x0;
+  for (int i = static_cast<int>(setup.operating().x0.size()); i < setup.sim_plant->num_states(); ++i) {
+    const std::string& name = setup.sim_plant->states()[static_cast<std::size_t>(i)].name;
+    if (name.size() > 6 && name.compare(name.size() - 6, 6, "_servo") == 0) {
+      setup.sim_x0[i] = setup.operating().u0[setup.sim_plant->inputs().IndexOf(name.substr(0, name.size() - 6))];
+    }
   }
 
   ControllerContext& context = setup.context;
@@ -325,7 +348,9 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
         run->signals.push_back(hold);
       }
     }
-    run->result = sim::Simulate(plant, controller, sim::CommandSet(run->signals), setup.operating().x0, scenario.options);
+    const Eigen::VectorXd& x_initial =
+        plant.num_states() == setup.sim_plant->num_states() ? setup.sim_x0 : setup.operating().x0;
+    run->result = sim::Simulate(plant, controller, sim::CommandSet(run->signals), x_initial, scenario.options);
     run->simulated = true;
   };
 

@@ -87,6 +87,8 @@ struct ScenarioSetup {
   nlohmann::json trim_report;
   /// Commands given in the configuration (SI); tracked outputs without one are held at trim.
   std::vector<sim::CommandSignal> explicit_signals;
+  /// Initial state of the simulated plant: the design trim, added servos at the trim input.
+  Eigen::VectorXd sim_x0;
 };
 
 /// Reads the whole configuration, trims and linearizes the design point (fast), reads every
