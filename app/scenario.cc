@@ -466,10 +466,16 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
     entry["tracked_outputs"] = controller.commanded_outputs().Names();
     entry["commanded_outputs"] = run.commanded;
     entry["metrics"] = MetricsOver(r.trace, run.commanded, run.signals, 0.0, duration + 1e-9);
+    // Control effort (sim/metrics.h: RMS of each input's deviation from its mean, summed, in
+    // the inputs' own units) over the run and per phase.
+    std::vector<int> input_columns;
+    for (const auto& name : setup.sim_plant->inputs().Names()) input_columns.push_back(r.trace.Find(name));
+    entry["control_effort"] = sim::ControlEffort(r.trace, input_columns, 0.0, duration + 1e-9);
     nlohmann::json phases = nlohmann::json::array();
     for (const Phase& p : scenario.phases) {
       phases.push_back({{"name", p.name}, {"start", p.t0_s}, {"end", p.t1_s},
-                        {"metrics", MetricsOver(r.trace, run.commanded, run.signals, p.t0_s, p.t1_s)}});
+                        {"metrics", MetricsOver(r.trace, run.commanded, run.signals, p.t0_s, p.t1_s)},
+                        {"control_effort", sim::ControlEffort(r.trace, input_columns, p.t0_s, p.t1_s)}});
     }
     entry["phases"] = phases;
     if (!cycles.empty()) {
@@ -675,8 +681,8 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
      << scenario.options.controller_rate_hz << " Hz";
   if (std::isfinite(stop)) md << ", adaptation stopped at " << stop << " s";
   md << ".\n\n";
-  sim::MarkdownTable sizes({"controller", "parameters", "filter states", "sim time [s]", "wall time [s]", "x real time",
-                            "status"});
+  sim::MarkdownTable sizes({"controller", "parameters", "filter states", "control effort", "sim time [s]",
+                            "wall time [s]", "x real time", "status"});
   for (const Run& run : runs) {
     const nlohmann::json& e = controllers_json[run.name];
     std::string status = !run.built.ok ? "design failed: " + run.built.failure
@@ -685,6 +691,8 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
                                                               : "ok");
     sizes.AddRow({run.name, run.built.ok ? std::to_string(e.value("num_parameters", 0)) : "-",
                   run.built.ok ? std::to_string(e.value("num_filter_states", 0)) : "-",
+                  run.simulated ? sim::FormatSignificant(JsonNumber(e.value("control_effort", nlohmann::json(nullptr))), 3)
+                                : "-",
                   run.built.ok ? sim::FormatSignificant(run.result.sim_time_s, 4) : "-",
                   run.built.ok ? sim::FormatSignificant(run.result.wall_time_s, 3) : "-",
                   run.built.ok ? sim::FormatSignificant(JsonNumber(e["real_time_factor"]), 3) : "-", status});
