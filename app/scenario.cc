@@ -539,35 +539,19 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
     }
   }
   for (const auto& name : plotted) {
-    sim::PlotSpec plot;
-    plot.title = name + ": command, controllers, reference model";
-    plot.x_label = "t [s]";
-    bool command_added = false, reference_added = false;
+    std::vector<sim::NamedTrace> traces;
     for (const Run& run : runs) {
-      if (!run.simulated) continue;
       const sim::TraceTable& trace = run.result.trace;
-      const int y = OutputColumn(trace, name);
-      if (y < 0 || trace.Find(name + "_cmd") < 0) continue;
-      if (plot.y_label.empty()) plot.y_label = name + " [" + trace.units()[y] + "]";
-      if (!command_added) {
-        plot.series.push_back(sim::TimeSeriesFromTrace(trace, name + "_cmd", "command"));
-        plot.series.back().style = "dotted";
-        plot.series.back().color = "#000000";
-        command_added = true;
-      }
-      plot.series.push_back(sim::TimeSeriesFromTrace(trace, trace.names()[y], run.name));
-      const int ref = trace.Find(name + "_ref");
-      if (!reference_added && run.built.controller->adaptive() && ref >= 0) {
-        plot.series.push_back(sim::TimeSeriesFromTrace(trace, name + "_ref", "reference model (" + run.name + ")"));
-        plot.series.back().style = "dashdot";
-        plot.series.back().color = "#999999";
-        reference_added = true;
+      if (run.simulated && OutputColumn(trace, name) >= 0 && trace.Find(name + "_cmd") >= 0) {
+        traces.push_back({run.name, &trace});
       }
     }
-    if (plot.series.empty()) continue;
-    add_markers(&plot, 0.0, duration);
+    if (traces.empty()) continue;
+    sim::ComparisonPlotOptions options;
+    options.title = name + ": command, controllers, reference model";
+    options.adaptation_stop_s = std::isfinite(stop) ? stop : std::numeric_limits<double>::quiet_NaN();
     const auto path = out_dir / "plots" / (name + ".svg");
-    sim::WriteSvg(path, plot);
+    sim::WriteSvg(path, sim::ComparisonTimePlot(traces, name, options));
     plot_files.push_back(path.string());
   }
   for (const PlotRequest& request : scenario.plots) {

@@ -514,6 +514,13 @@ PlotSpec ComparisonTimePlot(const std::vector<NamedTrace>& traces, const std::st
   PlotSpec spec;
   spec.title = options.title;
   spec.x_label = "t [s]";
+  if (const TraceTable* commanded = FirstWith(traces, {output + "_cmd"})) {
+    PlotSeries s = TimeSeriesFromTrace(*commanded, output + "_cmd", "command", options.t0_s, options.t1_s);
+    s.color = "#000000";
+    s.style = "dotted";
+    Scale(s.y, options);
+    spec.series.push_back(std::move(s));
+  }
   if (const TraceTable* reference = FirstWith(traces, {output + "_ref"})) {
     PlotSeries s = TimeSeriesFromTrace(*reference, output + "_ref", "reference model", options.t0_s,
                                        options.t1_s);
@@ -525,8 +532,14 @@ PlotSpec ComparisonTimePlot(const std::vector<NamedTrace>& traces, const std::st
   for (std::size_t k = 0; k < traces.size(); ++k) {
     HELIADAPT_CHECK(traces[k].trace != nullptr,
                     "comparison plot without a trace for " + traces[k].controller);
-    if (spec.y_label.empty()) spec.y_label = DisplayLabel(*traces[k].trace, output, options);
-    PlotSeries s = TimeSeriesFromTrace(*traces[k].trace, output, traces[k].controller, options.t0_s,
+    // The output as the controller saw it (NAME_out, sim/closed_loop.h) when traced.
+    const std::string column = traces[k].trace->Find(output + "_out") >= 0 ? output + "_out" : output;
+    if (spec.y_label.empty()) {
+      spec.y_label = output + " [" + (options.display_unit.empty()
+                                          ? traces[k].trace->units()[RequireColumn(*traces[k].trace, column)]
+                                          : options.display_unit) + "]";
+    }
+    PlotSeries s = TimeSeriesFromTrace(*traces[k].trace, column, traces[k].controller, options.t0_s,
                                        options.t1_s);
     s.color = kPalette[k % 6];  // the six colours other than black and grey
     s.style = kControllerStyles[k % kControllerStyles.size()];

@@ -136,9 +136,11 @@ struct ComparisonPlotOptions {
   double display_scale = 1.0;
 };
 
-/// The paper's time figure: the reference model of `output` (column `output + "_ref"` of the
-/// first trace that has it; black, dashed) and `output` of every trace, one line per
-/// controller. Throws InputError when a trace lacks `output`.
+/// The paper's time figure: the command (`output + "_cmd"`, black, dotted), the reference model
+/// of `output` (column `output + "_ref"` of the first trace that has it; black, dashed) and
+/// `output` of every trace (its `output + "_out"` column, the output as the controller saw it,
+/// when the trace has one), one line per controller. Throws InputError when a trace lacks
+/// `output`.
 PlotSpec ComparisonTimePlot(const std::vector<NamedTrace>& traces, const std::string& output,
                             const ComparisonPlotOptions& options = {});
 
