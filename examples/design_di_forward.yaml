@@ -17,7 +17,12 @@ design:
   gain_file: gains_di_forward.json
   dynamic_inversion:
     tracked_outputs: [u, w, Omega]
+    # u through the pitch attitude (relative degree 4): at its structural degree 1 only the
+    # collective's thrust tilt reaches u_dot and L is singular (docs/design.md).
+    # The neglected direct path moves the closed-loop poles (measured: pole error 3.7, slowest
+    # pole -0.048 1/s); the design reports them rather than the requested ones.
+    relative_degrees: {u: 4}
     poles:
-      u: [-0.8, -1.0, -1.2]
+      u: [-0.8, -1.0, -1.2, -1.4, -1.6]
       w: [-1.0, -1.5]
       Omega: [-2.0, -2.5]
