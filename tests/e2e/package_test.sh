@@ -5,6 +5,11 @@ build_dir="$1"; source_dir="$2"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
-cmake -S "$source_dir/tests/e2e/package_consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+# The consumer is built with the same compiler and link flags as the installed libraries: a
+# sanitizer build (the asan preset) installs instrumented static libraries that only link into
+# an instrumented program.
+flag() { sed -n "s/^$1:[A-Z]*=//p" "$build_dir/CMakeCache.txt"; }
+cmake -S "$source_dir/tests/e2e/package_consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_CXX_FLAGS="$(flag CMAKE_CXX_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(flag CMAKE_EXE_LINKER_FLAGS)" >/dev/null
 cmake --build "$work/build" >/dev/null
 "$work/build/consumer"
