@@ -32,6 +32,7 @@ void ThrowIf(const std::string& problem, const std::string& prefix) {
 
 std::string FullStateOptions::Validate(int n, int /*m*/) const {
   if (!(controller_period_s > 0.0)) return "controller_period_s: must be > 0";
+  if (!(lyapunov_weight > 0.0)) return "lyapunov_weight: must be > 0";
   if (Q_e.size() != 0) {
     if (Q_e.rows() != n || Q_e.cols() != n) return "Q_e: must be n x n";
     if ((Q_e - Q_e.transpose()).norm() > 1e-12 * (1.0 + Q_e.norm())) return "Q_e: must be symmetric";
@@ -64,7 +65,8 @@ FullStateController::FullStateController(FullStateGains gains, FullStateOptions 
   u0_ = gains_.u0.size() ? gains_.u0 : Eigen::VectorXd::Zero(num_plant_inputs_);
   if (u0_.size() != num_plant_inputs_) throw InputError("", 0, "gains.u0", "needs one entry per plant input");
   yt0_ = gains_.C_t * x0_;
-  const Eigen::MatrixXd Q_e = options_.Q_e.size() ? options_.Q_e : Eigen::MatrixXd::Identity(n_, n_);
+  const Eigen::MatrixXd Q_e =
+      options_.Q_e.size() ? options_.Q_e : Eigen::MatrixXd(options_.lyapunov_weight * Eigen::MatrixXd::Identity(n_, n_));
   lyapunov_ = SolveLyapunov(gains_.A_m, -Q_e);
   if (options_.adaptive && !lyapunov_.ok) {
     throw InputError("", 0, "gains.A_m",

@@ -32,7 +32,8 @@ namespace heliadapt::adapt {
 struct FullStateOptions {
   bool adaptive = true;             ///< false: the fixed "lq" controller
   double controller_period_s = 0.01;
-  Eigen::MatrixXd Q_e;              ///< n x n symmetric > 0 of the Lyapunov equation (empty: I)
+  Eigen::MatrixXd Q_e;              ///< n x n symmetric > 0 of the Lyapunov equation (empty: weight I)
+  double lyapunov_weight = 1.0;     ///< Q_e = lyapunov_weight I when Q_e is empty, > 0
   double gamma_K = 1.0;             ///< gamma_1 of eq. 45
   double gamma_Q = 0.0;             ///< gamma_2 of eq. 46 (0: Q fixed)
   double gamma_d = 1.0;             ///< gamma_3 of eq. 47

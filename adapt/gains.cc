@@ -19,6 +19,31 @@ std::string CheckIndices(const std::vector<int>& indices, int m, const char* fie
   return {};
 }
 
+
+// Plant input index of each of the gain point's inputs (by name).
+std::vector<int> PlantInputIndices(const design::GainPoint& point, const std::string& file_label,
+                                   const SignalLayout& plant_inputs) {
+  std::vector<int> indices;
+  for (std::size_t i = 0; i < point.inputs.size(); ++i) {
+    const int index = plant_inputs.Find(point.inputs[i].name);
+    if (index < 0) throw InputError(file_label, 0, "inputs", "'" + point.inputs[i].name + "' is not a plant input");
+    indices.push_back(index);
+  }
+  return indices;
+}
+
+Eigen::MatrixXd PointMatrix(const design::GainPoint& point, const std::string& file_label, const std::string& name) {
+  const design::GainMatrix* found = point.Find(name);
+  if (found == nullptr) throw InputError(file_label, 0, "matrices." + name, "missing");
+  return found->values;
+}
+
+std::vector<int> Identity(Eigen::Index n) {
+  std::vector<int> indices(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) indices[static_cast<std::size_t>(i)] = static_cast<int>(i);
+  return indices;
+}
+
 }  // namespace
 
 Eigen::MatrixXd PolePlacementGains::Theta() const {
@@ -98,11 +123,7 @@ PolePlacementGains PolePlacementGainsFromBezout(const design::BezoutSolution& so
 
 PolePlacementGains PolePlacementGainsFromGainPoint(const design::GainFile& file, const design::GainPoint& point,
                                                    const std::string& file_label) {
-  auto matrix = [&](const std::string& name) -> Eigen::MatrixXd {
-    const design::GainMatrix* found = point.Find(name);
-    if (found == nullptr) throw InputError(file_label, 0, "matrices." + name, "missing");
-    return found->values;
-  };
+  auto matrix = [&](const std::string& name) { return PointMatrix(point, file_label, name); };
   auto vector = [&](const nlohmann::json& j, const std::string& key) {
     if (!j.is_array()) throw InputError(file_label, 0, key, "must be a list of numbers");
     Eigen::VectorXd v(static_cast<int>(j.size()));
@@ -154,12 +175,7 @@ PolePlacementGains PolePlacementGainsFromGainPoint(const design::GainFile& file,
     throw InputError(file_label, 0, "inputs", "the gain point names " + std::to_string(point.inputs.size()) +
                                                   " inputs for " + std::to_string(gains.num_channels()) + " channels");
   }
-  gains.input_indices.clear();
-  for (std::size_t i = 0; i < point.inputs.size(); ++i) {
-    const int index = plant_inputs.Find(point.inputs[i].name);
-    if (index < 0) throw InputError(file_label, 0, "inputs", "'" + point.inputs[i].name + "' is not a plant input");
-    gains.input_indices.push_back(index);
-  }
+  gains.input_indices = PlantInputIndices(point, file_label, plant_inputs);
   gains.u0 = plant_u0;
   return gains;
 }
@@ -202,6 +218,23 @@ FullStateGains FullStateGainsFromLq(const design::LqDesign& lq, const linearize:
   return gains;
 }
 
+FullStateGains FullStateGainsFromGainPoint(const design::GainPoint& point, const std::string& file_label,
+                                           const SignalLayout& plant_inputs, const Eigen::VectorXd& plant_u0) {
+  FullStateGains gains;
+  gains.K = PointMatrix(point, file_label, "K");
+  gains.Q = PointMatrix(point, file_label, "Q");
+  gains.A_m = PointMatrix(point, file_label, "A_m");
+  gains.B_m = PointMatrix(point, file_label, "B_m");
+  gains.N_r = PointMatrix(point, file_label, "N_r");
+  gains.C_t = PointMatrix(point, file_label, "C_t");
+  gains.state_output_indices = Identity(gains.K.cols());
+  gains.input_indices = PlantInputIndices(point, file_label, plant_inputs);
+  gains.x0 = point.x0;
+  gains.u0 = plant_u0;
+  if (const std::string problem = gains.Validate(); !problem.empty()) throw InputError(file_label, 0, "matrices", problem);
+  return gains;
+}
+
 std::string DynamicInversionGains::Validate() const {
   const auto n = K_x.cols(), m = K_x.rows(), p = C_t.rows();
   if (m < 1 || n < 1) return "K_x: must be m x n, non-empty";
@@ -215,6 +248,22 @@ std::string DynamicInversionGains::Validate() const {
   if (std::string e = CheckIndices(input_indices, static_cast<int>(m), "input_indices"); !e.empty()) return e;
   if (x0.size() != 0 && x0.size() != n) return "x0: needs n entries";
   return {};
+}
+
+DynamicInversionGains DynamicInversionGainsFromGainPoint(const design::GainPoint& point, const std::string& file_label,
+                                                         const SignalLayout& plant_inputs,
+                                                         const Eigen::VectorXd& plant_u0) {
+  DynamicInversionGains gains;
+  gains.K_x = PointMatrix(point, file_label, "K_x");
+  gains.K_i = PointMatrix(point, file_label, "K_i");
+  gains.K_r = PointMatrix(point, file_label, "K_r");
+  gains.C_t = PointMatrix(point, file_label, "C_t");
+  gains.state_output_indices = Identity(gains.K_x.cols());
+  gains.input_indices = PlantInputIndices(point, file_label, plant_inputs);
+  gains.x0 = point.x0;
+  gains.u0 = plant_u0;
+  if (const std::string problem = gains.Validate(); !problem.empty()) throw InputError(file_label, 0, "matrices", problem);
+  return gains;
 }
 
 DynamicInversionGains DynamicInversionGainsFromDesign(const design::DynamicInversionDesign& di,

@@ -88,6 +88,13 @@ struct FullStateGains {
   std::string Validate() const;
 };
 
+/// From a gain-file point of kind "lq" (matrices K, Q, A_m, B_m, N_r, C_t) for a controller
+/// that receives the design states themselves (state_output_indices 0..n-1); input_indices
+/// from the point's input names in `plant_inputs`, u0 = plant_u0. Throws InputError naming a
+/// missing matrix (N_r and C_t exist only when the design had tracked outputs).
+FullStateGains FullStateGainsFromGainPoint(const design::GainPoint& point, const std::string& file_label,
+                                           const SignalLayout& plant_inputs, const Eigen::VectorXd& plant_u0);
+
 /// From design's LQ export. `plant_outputs` names the plant's outputs; each design state is
 /// looked up there by name (InputError-free: a missing state is a HELIADAPT_CHECK failure;
 /// check with FindStateOutputs first).
@@ -106,6 +113,11 @@ struct DynamicInversionGains {
   std::string Validate() const;
 };
 
+/// From a gain-file point of kind "dynamic_inversion" (K_x, K_i, K_r, C_t); as
+/// FullStateGainsFromGainPoint otherwise.
+DynamicInversionGains DynamicInversionGainsFromGainPoint(const design::GainPoint& point, const std::string& file_label,
+                                                         const SignalLayout& plant_inputs,
+                                                         const Eigen::VectorXd& plant_u0);
 DynamicInversionGains DynamicInversionGainsFromDesign(const design::DynamicInversionDesign& di,
                                                       const linearize::LinearModel& model,
                                                       const SignalLayout& plant_outputs);

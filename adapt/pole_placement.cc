@@ -24,6 +24,7 @@ std::string PolePlacementOptions::Validate(int m, int nu) const {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Q_0);
     if (!(eig.eigenvalues().minCoeff() > 0.0)) return "Q_0: must be positive definite";
   }
+  if (!(trim_estimate_gain >= 0.0)) return "trim_estimate_gain: must be >= 0";
   if (column_gains.size() != 0) {
     if (column_gains.size() != 1 + 2 * m * nu) return "column_gains: needs 1 + 2 m nu entries";
     if (!(column_gains.minCoeff() >= 0.0)) return "column_gains: must be >= 0";
@@ -89,6 +90,7 @@ PolePlacementController::PolePlacementController(PolePlacementGains gains, PoleP
   theta_ = theta_0_;
   theta_dot_ = Eigen::MatrixXd::Zero(m_, regressor_size_);
   column_gains_ = options_.column_gains.size() ? options_.column_gains : Eigen::VectorXd::Ones(regressor_size_);
+  column_gains_[0] *= options_.trim_estimate_gain;
 
   // Eq. 42: Gamma K_p + K_p^T Gamma = Q_0, then P = Gamma^-1 (eq. 41).
   const Eigen::MatrixXd K_p = gains_.K_p.size() ? gains_.K_p : Eigen::MatrixXd(gains_.K_0.inverse());

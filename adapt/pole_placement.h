@@ -47,6 +47,8 @@ struct PolePlacementOptions {
   /// Per-column scaling of the adaptation gain: entry 0 for d_hat, then the 2 m nu columns of
   /// Theta_c (empty: all 1). Lets d_hat adapt faster than the feedback gains.
   Eigen::VectorXd column_gains;
+  /// Multiplies the d_hat column's adaptation gain (on top of column_gains), >= 0.
+  double trim_estimate_gain = 1.0;
   double normalization = 0.0;       ///< mu >= 0 of the normalized law (0: unnormalized)
   double sigma = 0.0;               ///< Gamma_r of eq. 40 (scalar sigma-modification), 1/s
   std::string sigma_toward = "initial";  ///< "initial" (Theta_bar_0) or "zero" (the paper's form)

@@ -37,7 +37,8 @@ adapt::PolePlacementOptions ReadPolePlacementOptions(const ConfigNode* node, boo
   if (o.relative_degree != 1 && o.relative_degree != 2) throw node->Error("relative_degree", "1 or 2");
   o.w_a_pole_rad_s = node->GetInRange("w_a_pole", o.w_a_pole_rad_s, 1e-6, 1e4, "a of W_a = 1/(s + a), rad/s");
   o.adaptation_gain = node->GetInRange("gain", o.adaptation_gain, 0.0, 1e9, "gamma >= 0");
-  const double trim_gain = node->GetInRange("trim_estimate_gain", 1.0, 0.0, 1e9, "scale of the d_hat column, >= 0");
+  o.trim_estimate_gain =
+      node->GetInRange("trim_estimate_gain", o.trim_estimate_gain, 0.0, 1e9, "scale of the d_hat column, >= 0");
   o.normalization = node->GetInRange("normalization", o.normalization, 0.0, 1e9, "mu >= 0");
   o.sigma = node->GetInRange("sigma", o.sigma, 0.0, 1e6, "sigma-modification, 1/s, >= 0");
   o.sigma_toward = node->GetChoice("sigma_toward", {"initial", "zero"}, o.sigma_toward);
@@ -49,7 +50,6 @@ adapt::PolePlacementOptions ReadPolePlacementOptions(const ConfigNode* node, boo
   o.stop_error_hold_s = node->GetInRange("stop_error_hold", o.stop_error_hold_s, 0.0, 1e9, "s");
   o.lyapunov_q0 = node->GetChoice("lyapunov_q0", {"identity", "balanced"}, o.lyapunov_q0);
   o.high_frequency_gain_signs = node->GetChoice("high_frequency_gain_signs", {"diagonal", "none"}, o.high_frequency_gain_signs);
-  if (trim_gain != 1.0) o.column_gains = Eigen::VectorXd::Constant(1, trim_gain);  // expanded in Build
   return o;
 }
 
@@ -66,25 +66,15 @@ adapt::FullStateOptions ReadFullStateOptions(const ConfigNode* node, bool adapti
   o.sigma_d = node->GetInRange("sigma_d", o.sigma_d, 0.0, 1e6, "leakage, 1/s");
   o.adapt_trim_estimate = node->Get<bool>("adapt_trim_estimate", o.adapt_trim_estimate);
   o.stop_time_s = node->GetInRange("stop_time", o.stop_time_s, 0.0, std::numeric_limits<double>::infinity(), "s");
-  const double q_e = node->GetInRange("lyapunov_weight", 1.0, 1e-12, 1e12, "Q_e = weight * I, > 0");
-  if (q_e != 1.0) o.Q_e = Eigen::MatrixXd::Identity(1, 1) * q_e;  // expanded in Build
+  o.lyapunov_weight = node->GetInRange("lyapunov_weight", o.lyapunov_weight, 1e-12, 1e12, "Q_e = weight * I, > 0");
   return o;
 }
 
-// Plant input index of each model input.
-std::vector<int> InputIndices(const SignalLayout& model_inputs, const model::Plant& plant) {
-  std::vector<int> indices;
-  for (std::size_t i = 0; i < model_inputs.size(); ++i) indices.push_back(plant.inputs().IndexOf(model_inputs[i].name));
-  return indices;
-}
-
-const design::GainMatrix& Need(const design::GainPoint& point, const std::string& name) {
-  const design::GainMatrix* found = point.Find(name);
-  HELIADAPT_CHECK(found != nullptr, "design point lacks matrix " + name);
-  return *found;
-}
-
 }  // namespace
+
+const std::vector<std::string>& TrackedOutputNames(const design::DesignOptions& design) {
+  return design.kind == "lq" ? design.lq.tracked_outputs : design.dynamic_inversion.tracked_outputs;
+}
 
 const std::vector<std::string>& KnownControllerNames() {
   static const std::vector<std::string> names = {"adaptive",  "full_state_adaptive", "lq",       "di",
@@ -123,9 +113,7 @@ ControllerSpec ReadControllerSpec(const std::string& name, const ConfigNode& nod
   if (name == "adaptive" || name == "fixed_pp") spec.pole_placement = ReadPolePlacementOptions(a, adaptive, rate);
   if (name == "lq" || name == "full_state_adaptive") spec.full_state = ReadFullStateOptions(a, adaptive, rate);
   if ((name == "lq" || name == "full_state_adaptive" || name == "di")) {
-    const auto& tracked = spec.design->kind == "lq" ? spec.design->lq.tracked_outputs
-                                                    : spec.design->dynamic_inversion.tracked_outputs;
-    if (tracked.empty()) throw design_node.Error(spec.design->kind, "simulations need tracked_outputs (the commanded outputs)");
+    if (TrackedOutputNames(*spec.design).empty()) throw design_node.Error(spec.design->kind, "simulations need tracked_outputs (the commanded outputs)");
   }
   if ((name == "adaptive" || name == "fixed_pp") && context.postcompensator.size() == 0 &&
       model.num_outputs() != model.num_inputs()) {
@@ -140,17 +128,23 @@ std::unique_ptr<adapt::Controller> MakePointController(const ControllerSpec& spe
   const model::Plant& plant = *context.design_plant;
   const linearize::LinearModel& model = at.linear.model;
   const int n = model.num_states();
-  const std::vector<int> input_indices = InputIndices(model.inputs, plant);
   sim::DesignMeasurementSpec measurement;
   measurement.plant_outputs = context.measured;
   measurement.design_states = model.states;
   measurement.xi0 = model.x0;
   std::unique_ptr<adapt::Controller> inner;
+  // InputErrors of the gain file or the controller are reported at the controller's section.
+  auto at_section = [&](auto make) {
+    try {
+      return make();
+    } catch (const InputError& error) {
+      throw spec.node.Error("", error.key() + ": " + error.problem());
+    }
+  };
   if (spec.name == "adaptive" || spec.name == "fixed_pp") {
-    adapt::PolePlacementGains gains = adapt::PolePlacementGainsFromGainPoint(file, point, label);
+    adapt::PolePlacementGains gains = at_section(
+        [&] { return adapt::PolePlacementGainsFromGainPoint(file, point, label, plant.inputs(), at.u0); });
     gains.y0 = model.C * model.x0;
-    gains.u0 = at.u0;
-    gains.input_indices = input_indices;
     const Eigen::MatrixXd T = context.postcompensator.size()
                                   ? context.postcompensator
                                   : Eigen::MatrixXd::Identity(model.num_outputs(), model.num_outputs());
@@ -162,75 +156,46 @@ std::unique_ptr<adapt::Controller> MakePointController(const ControllerSpec& spe
       const int single = model.outputs.Find(name);
       tracked.push_back({name, single >= 0 ? model.outputs[single].unit : "mixed", "tracked output z (eq. 32)"});
     }
-    adapt::PolePlacementOptions options = spec.pole_placement;
-    if (options.column_gains.size() == 1) {
-      const double trim_gain = options.column_gains[0];
-      options.column_gains = Eigen::VectorXd::Ones(1 + 2 * gains.num_channels() * gains.nu);
-      options.column_gains[0] = trim_gain;
-    }
-    try {
-      inner = std::make_unique<adapt::PolePlacementController>(gains, options, SignalLayout(tracked),
-                                                               model.num_outputs(), plant.num_inputs());
-    } catch (const InputError& error) {
-      throw spec.node.Error("", error.key() + ": " + error.problem());
-    }
+    inner = at_section([&]() -> std::unique_ptr<adapt::Controller> {
+      return std::make_unique<adapt::PolePlacementController>(gains, spec.pole_placement, SignalLayout(tracked),
+                                                              model.num_outputs(), plant.num_inputs());
+    });
     measurement.C_d = model.C;
     measurement.tracked = SignalLayout(tracked);
     measurement.M_t = T;
   } else {
-    const std::vector<std::string>& tracked_names = spec.design->kind == "lq"
-                                                        ? spec.design->lq.tracked_outputs
-                                                        : spec.design->dynamic_inversion.tracked_outputs;
     std::vector<int> rows;
-    for (const auto& name : tracked_names) rows.push_back(model.outputs.IndexOf(name));
+    for (const auto& name : TrackedOutputNames(*spec.design)) rows.push_back(model.outputs.IndexOf(name));
     const SignalLayout tracked = model.outputs.Subset(rows);
-    Eigen::MatrixXd C_t(static_cast<Eigen::Index>(rows.size()), n);
-    for (std::size_t i = 0; i < rows.size(); ++i) C_t.row(static_cast<Eigen::Index>(i)) = model.C.row(rows[i]);
-    std::vector<int> identity(n);
-    for (int i = 0; i < n; ++i) identity[i] = i;
+    Eigen::MatrixXd C_t;
     if (spec.design->kind == "lq") {
-      adapt::FullStateGains gains;
-      gains.K = Need(point, "K").values;
-      gains.Q = Need(point, "Q").values;
-      gains.A_m = Need(point, "A_m").values;
-      gains.B_m = Need(point, "B_m").values;
-      const design::GainMatrix* N_r = point.Find("N_r");
-      if (N_r == nullptr) {
+      if (point.Find("N_r") == nullptr) {
         throw spec.node.Child("design").Error(
             "lq", "no command prefilter N_r for the tracked outputs (their DC gain is singular: e.g. a rate such as "
                   "r with its angle psi in the state); track other outputs");
       }
-      gains.N_r = N_r->values;
-      gains.C_t = C_t;
-      gains.state_output_indices = identity;
-      gains.input_indices = input_indices;
-      gains.x0 = model.x0;
-      gains.u0 = at.u0;
-      adapt::FullStateOptions options = spec.full_state;
-      if (options.Q_e.size() == 1) options.Q_e = Eigen::MatrixXd::Identity(n, n) * options.Q_e(0, 0);
-      inner = std::make_unique<adapt::FullStateController>(gains, options, tracked, n, plant.num_inputs());
+      const adapt::FullStateGains gains =
+          at_section([&] { return adapt::FullStateGainsFromGainPoint(point, label, plant.inputs(), at.u0); });
+      C_t = gains.C_t;
+      inner = at_section([&]() -> std::unique_ptr<adapt::Controller> {
+        return std::make_unique<adapt::FullStateController>(gains, spec.full_state, tracked, n, plant.num_inputs());
+      });
     } else {
-      adapt::DynamicInversionGains gains;
-      gains.K_x = Need(point, "K_x").values;
-      gains.K_i = Need(point, "K_i").values;
-      gains.K_r = Need(point, "K_r").values;
-      gains.C_t = Need(point, "C_t").values;
-      gains.state_output_indices = identity;
-      gains.input_indices = input_indices;
-      gains.x0 = model.x0;
-      gains.u0 = at.u0;
-      inner = std::make_unique<adapt::DynamicInversionController>(gains, 1.0 / context.controller_rate_hz, tracked, n,
-                                                                  plant.num_inputs());
+      const adapt::DynamicInversionGains gains =
+          at_section([&] { return adapt::DynamicInversionGainsFromGainPoint(point, label, plant.inputs(), at.u0); });
+      C_t = gains.C_t;
+      inner = at_section([&]() -> std::unique_ptr<adapt::Controller> {
+        return std::make_unique<adapt::DynamicInversionController>(gains, 1.0 / context.controller_rate_hz, tracked, n,
+                                                                   plant.num_inputs());
+      });
     }
     measurement.C_d = Eigen::MatrixXd::Identity(n, n);
     measurement.tracked = tracked;
     measurement.M_t = C_t;
   }
-  try {
+  return at_section([&]() -> std::unique_ptr<adapt::Controller> {
     return std::make_unique<sim::DesignCoordinatesController>(std::move(inner), measurement);
-  } catch (const InputError& error) {
-    throw spec.node.Error("", error.problem());
-  }
+  });
 }
 
 BuiltController BuildController(const ControllerSpec& spec, const ControllerContext& context,

@@ -37,6 +37,10 @@ namespace heliadapt::app {
 /// The controller names simulate/compare accept, in report order.
 const std::vector<std::string>& KnownControllerNames();
 
+/// The tracked outputs of a full-state design (lq: lq.tracked_outputs; dynamic_inversion: its
+/// tracked_outputs).
+const std::vector<std::string>& TrackedOutputNames(const design::DesignOptions& design);
+
 /// One controller's configuration, read (and key-checked) before any long work.
 struct ControllerSpec {
   std::string name;

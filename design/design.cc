@@ -114,6 +114,8 @@ void DesignLqPoint(const linearize::LinearModel& model, const LqOptions& options
     for (const auto& name : options.tracked_outputs) rows.push_back(model.outputs.IndexOf(name));
     point.matrices.push_back(Matrix("N_r", "command prefilter r_m = N_r y_c (unit DC gain)", model.inputs,
                                     model.outputs.Subset(rows), lq.N_r));
+    point.matrices.push_back(Matrix("C_t", "tracked outputs y_t = C_t x", model.outputs.Subset(rows), model.states,
+                                    lq.C_t));
   }
   point.poles_requested.resize(0);
   point.poles_achieved = lq.closed_loop_poles;
