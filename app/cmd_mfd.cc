@@ -29,12 +29,6 @@
 namespace heliadapt::app {
 namespace {
 
-nlohmann::json ZerosToJson(const Eigen::VectorXcd& zeros) {
-  nlohmann::json list = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < zeros.size(); ++i) list.push_back({zeros[i].real(), zeros[i].imag()});
-  return list;
-}
-
 std::string FormatZeros(const Eigen::VectorXcd& zeros) {
   std::ostringstream out;
   for (Eigen::Index i = 0; i < zeros.size(); ++i) {

@@ -61,11 +61,7 @@ void RegisterScenarioCommand(CLI::App& app, int* exit_code, const std::string& n
           m["Kp"] = MatrixToJson(analysis.interactor.Kp);
           m["det_Kp"] = analysis.interactor.det_Kp;
           m["hermite_form_diagonal"] = analysis.interactor.exists && analysis.interactor.diagonal;
-          nlohmann::json zeros = nlohmann::json::array();
-          for (Eigen::Index i = 0; i < analysis.transmission_zeros.zeros.size(); ++i) {
-            zeros.push_back({analysis.transmission_zeros.zeros[i].real(), analysis.transmission_zeros.zeros[i].imag()});
-          }
-          m["transmission_zeros"] = zeros;
+          m["transmission_zeros"] = ZerosToJson(analysis.transmission_zeros.zeros);
           m["note"] = "nominal point only; `heliadapt mfd` also checks the uncertainty box";
           WriteReport(context.out_dir, m);
           summary << analysis.summary.BriefReport() << "\n";

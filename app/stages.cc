@@ -117,6 +117,12 @@ mfd::MfdOptions ReadMfdOptions(const ConfigNode& node) {
   return options;
 }
 
+nlohmann::json ZerosToJson(const Eigen::VectorXcd& zeros) {
+  nlohmann::json list = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < zeros.size(); ++i) list.push_back({zeros[i].real(), zeros[i].imag()});
+  return list;
+}
+
 std::vector<std::pair<std::string, double>> ReadUncertaintyBox(const ConfigNode& node) {
   std::vector<std::pair<std::string, double>> box;
   for (const auto& key : node.Keys()) {

@@ -72,6 +72,9 @@ std::vector<PostcompensatorRow> ReadPostcompensatorRows(const ConfigNode& node);
 /// T (rows x p) over the model's outputs; InputError naming an output that does not exist.
 Eigen::MatrixXd PostcompensatorMatrix(const std::vector<PostcompensatorRow>& rows, const SignalLayout& outputs);
 
+/// Complex numbers (zeros, poles) as a list of [re, im] pairs, the reports' format.
+nlohmann::json ZerosToJson(const Eigen::VectorXcd& zeros);
+
 /// `mfd.uncertainty_box: {PARAMETER: relative_half_width}` (at most 8 parameters).
 std::vector<std::pair<std::string, double>> ReadUncertaintyBox(const ConfigNode& node);
 
