@@ -13,6 +13,7 @@ std::unique_ptr<Plant> MakePlant(const std::filesystem::path& parameter_file,
   if (kind == "helicopter") {
     HelicopterOptions helicopter_options;
     helicopter_options.servos = options.servos;
+    helicopter_options.rate_limits = options.rate_limits;
     return std::make_unique<PlantAdapter<Helicopter>>(
         Helicopter::FromFile(parameter_file, options.perturbations, helicopter_options));
   }
@@ -33,6 +34,8 @@ std::unique_ptr<Plant> MakePlantFromConfig(const ConfigNode& model_node) {
     name = model_node.Get<std::string>("params");
     if (auto perturb = model_node.OptionalChild("perturb")) options.perturbations = ReadPerturbations(*perturb);
     options.servos = model_node.Get<bool>("servos", false);
+    options.rate_limits = model_node.Get<bool>("rate_limits", false);
+    if (options.rate_limits && !options.servos) throw model_node.Error("rate_limits", "servo rate limits need servos: true");
   }
   const std::filesystem::path file = ResolveModelFile(name, base);
   if (file.empty()) {

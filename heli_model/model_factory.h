@@ -15,6 +15,7 @@ namespace heliadapt::model {
 struct PlantOptions {
   std::vector<ParameterPerturbation> perturbations;  ///< applied to the loaded set
   bool servos = false;          ///< second-order servos on every input (helicopter tasks 3-4)
+  bool rate_limits = false;     ///< servo rate limits U_*_rate_max (needs servos)
 };
 
 /// Loads `parameter_file` and returns the plant it describes. Throws InputError.
@@ -22,7 +23,7 @@ std::unique_ptr<Plant> MakePlant(const std::filesystem::path& parameter_file,
                                  const PlantOptions& options = {});
 
 /// Reads a `model:` block of a configuration: {params: FILE_OR_NAME, perturb: {...},
-/// servos: bool} or a bare FILE_OR_NAME, resolves the file and builds the plant.
+/// servos: bool, rate_limits: bool} or a bare FILE_OR_NAME, resolves the file and builds the plant.
 std::unique_ptr<Plant> MakePlantFromConfig(const ConfigNode& model_node);
 
 }  // namespace heliadapt::model
