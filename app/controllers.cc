@@ -70,6 +70,24 @@ adapt::FullStateOptions ReadFullStateOptions(const ConfigNode* node, bool adapti
   return o;
 }
 
+// wn and zeta default to the design model's servo parameters (the helicopter's servo_omega_n,
+// servo_zeta): the designer knows the servos the design left out.
+sim::ServoCompensationOptions ReadServoCompensation(const ConfigNode& node, const model::Plant& design_plant) {
+  const nlohmann::json params = design_plant.ParametersJson();
+  auto model_value = [&](const std::string& name) {
+    return params.contains(name) ? params[name].value("value", 0.0) : 0.0;
+  };
+  sim::ServoCompensationOptions o;
+  o.pole_rad_s = node.GetInRange("pole", 0.0, 1e-3, 1e5, "wf of wf^2 / (s + wf)^2, rad/s");
+  const bool model_has_servos = params.contains("servo_omega_n") && params.contains("servo_zeta");
+  if (!model_has_servos && (!node.Has("omega_n") || !node.Has("zeta"))) {
+    throw node.Error("", "the design model has no servo parameters: give omega_n (rad/s) and zeta");
+  }
+  o.servo_omega_n_rad_s = node.GetInRange("omega_n", model_value("servo_omega_n"), 1e-3, 1e5, "servo wn, rad/s");
+  o.servo_zeta = node.GetInRange("zeta", model_value("servo_zeta"), 0.0, 100.0, "servo damping ratio");
+  return o;
+}
+
 }  // namespace
 
 const std::vector<std::string>& TrackedOutputNames(const design::DesignOptions& design) {
@@ -88,7 +106,7 @@ ControllerSpec ReadControllerSpec(const std::string& name, const ConfigNode& nod
   if (std::find(known.begin(), known.end(), name) == known.end()) {
     throw node.Error("", "unknown controller '" + name + "' (known: " + Join(known) + ")");
   }
-  ControllerSpec spec{name, node, std::nullopt, {}, {}, "", ""};
+  ControllerSpec spec{name, node, std::nullopt, {}, {}, "", "", std::nullopt};
   const double rate = context.controller_rate_hz;
   if (adapt::IsQuadAltitudeController(name)) {
     if (context.design_plant->kind() != "quadrotor") throw node.Error("", "'" + name + "' is a quadrotor altitude law");
@@ -106,6 +124,14 @@ ControllerSpec ReadControllerSpec(const std::string& name, const ConfigNode& nod
   spec.design->bezout.postcompensator = context.postcompensator;
   spec.gain_file = design_node.Get<std::string>("gain_file", "gains_" + name + ".json");
   spec.mat_file = design_node.Get<std::string>("mat_file", "");
+  if (const auto servo = node.OptionalChild("servo_compensation")) {
+    spec.servo_compensation = ReadServoCompensation(*servo, *context.design_plant);
+    const double wn_dt = spec.servo_compensation->servo_omega_n_rad_s / rate;
+    if (!(wn_dt < 1.0)) {
+      throw servo->Error("", "the controller rate (" + std::to_string(rate) +
+                                 " Hz) is too slow for the servo lead: needs omega_n / rate < 1");
+    }
+  }
   const auto adaptation = node.OptionalChild("adaptation");
   const bool adaptive = name == "adaptive" || name == "full_state_adaptive";
   if (adaptation && !adaptive) throw node.Error("adaptation", "'" + name + "' is a fixed controller");
@@ -218,6 +244,8 @@ BuiltController BuildController(const ControllerSpec& spec, const ControllerCont
                          {"design", resolved_config["controllers"][spec.name].value("design", nlohmann::json::object())},
                          {"linearize", resolved_config.value("linearize", nlohmann::json::object())},
                          {"mfd", resolved_config.value("mfd", nlohmann::json::object())}};
+  // A gain file flown without its servo lead diverges (docs/scenarios.md): it says so.
+  if (spec.servo_compensation) file.design_options["servo_compensation"] = spec.servo_compensation->ToJson();
   const bool scheduled = context.points.size() > 1;
   if (scheduled) file.schedule = design::GainSchedule{"point_index", "1", "linear"};
   nlohmann::json point_reports = nlohmann::json::array();
@@ -257,6 +285,12 @@ BuiltController BuildController(const ControllerSpec& spec, const ControllerCont
     if (std::find(entries.begin(), entries.end(), true) == entries.end()) entries.assign(entries.size(), true);
     built.controller = std::make_unique<adapt::ScheduledController>(std::move(points), std::move(anchors), entries,
                                                                     context.schedule_periodic);
+  }
+  if (spec.servo_compensation) {
+    built.controller = std::make_unique<sim::ServoCompensatedController>(
+        std::move(built.controller), *spec.servo_compensation, plant.num_inputs());
+    built.summary += "\nservo compensation: the servos look like " + std::to_string(spec.servo_compensation->pole_rad_s) +
+                     "^2 / (s + " + std::to_string(spec.servo_compensation->pole_rad_s) + ")^2";
   }
   built.ok = true;
   return built;

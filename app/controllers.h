@@ -11,6 +11,7 @@
 //     adaptive:            {design: {kind: bezout, bezout: {...}}, adaptation: {gain: 1, ...}}
 //     fixed_pp:            {design: {kind: bezout, bezout: {...}}}
 //     cascade | mit_mrac | spr_mrac | modified_mrac: {...}   (quadrotor altitude, docs/mrac.md)
+//   Any designed controller may add  servo_compensation: {pole: 190}  (rad/s; see below).
 // The key is the controller's name in the reports; it fixes the controller class (table in
 // docs/cli.md). `design:` has the keys of `heliadapt design`'s section (docs/design.md); the
 // postcompensator comes from the configuration's `mfd:` section.
@@ -31,6 +32,7 @@
 #include "core/config.h"
 #include "design/design.h"
 #include "heli_model/plant.h"
+#include "sim/servo_compensation.h"
 
 namespace heliadapt::app {
 
@@ -50,6 +52,10 @@ struct ControllerSpec {
   adapt::FullStateOptions full_state;            ///< full_state_adaptive, lq
   std::string gain_file;                         ///< relative to --out
   std::string mat_file;                          ///< MATLAB copy of the gain file (empty: none)
+  /// `servo_compensation: {pole: WF}` (rad/s; wn and zeta from the design model's servo_omega_n,
+  /// servo_zeta unless given): a lead per input that makes the plant's servos look like
+  /// WF^2 / (s + WF)^2 (sim/servo_compensation.h).
+  std::optional<sim::ServoCompensationOptions> servo_compensation;
 };
 
 /// What the controllers are designed and run with.

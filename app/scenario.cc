@@ -454,7 +454,12 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
     entry["real_time_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
     entry["num_parameters"] = controller.num_parameters();
     entry["num_filter_states"] = controller.num_filter_states();
-    if (auto* wrapped = dynamic_cast<sim::DesignCoordinatesController*>(&controller)) {
+    adapt::Controller* unwrapped = &controller;
+    if (auto* servo = dynamic_cast<sim::ServoCompensatedController*>(&controller)) {
+      entry["servo_compensation"] = servo->options().ToJson();
+      unwrapped = &servo->inner();
+    }
+    if (auto* wrapped = dynamic_cast<sim::DesignCoordinatesController*>(unwrapped)) {
       if (auto* pp = dynamic_cast<adapt::PolePlacementController*>(&wrapped->inner())) {
         entry["num_trim_parameters"] = pp->num_trim_parameters();
         entry["realized_filter_states"] = pp->realized_filter_states();
@@ -656,10 +661,22 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
   std::ostringstream md;
   md << "# " << scenario.name << "\n\n";
   if (!scenario.description.empty()) md << scenario.description << "\n\n";
-  md << "Simulated plant: `" << setup.sim_plant->ProvenanceJson().value("name", "") << "`";
+  // Whether each model has the servos (and their rate limits): the designs may leave them out.
+  auto describe = [](const model::Plant& plant) {
+    const nlohmann::json provenance = plant.ProvenanceJson();
+    const nlohmann::json options = provenance.value("options", nlohmann::json::object());
+    std::string text = "`" + provenance.value("name", std::string()) + "`";
+    if (options.value("servos", false)) {
+      text += options.value("rate_limits", false) ? " with servos and servo rate limits" : " with servos";
+    } else if (options.contains("servos")) {
+      text += " without servos";
+    }
+    return text;
+  };
+  md << "Simulated plant: " << describe(*setup.sim_plant);
   const auto perturbations = setup.sim_plant->ProvenanceJson().value("perturbations", nlohmann::json::array());
-  if (!perturbations.empty()) md << " with perturbations `" << perturbations.dump() << "`";
-  md << "; design model: `" << setup.design_plant->ProvenanceJson().value("name", "") << "`. " << duration
+  if (!perturbations.empty()) md << " and perturbations `" << perturbations.dump() << "`";
+  md << "; design model: " << describe(*setup.design_plant) << ". " << duration
      << " s, plant step " << scenario.options.plant_step_s << " s (RK4), controllers at "
      << scenario.options.controller_rate_hz << " Hz";
   if (std::isfinite(stop)) md << ", adaptation stopped at " << stop << " s";
@@ -681,6 +698,14 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
                   run.built.ok ? sim::FormatSignificant(JsonNumber(e["real_time_factor"]), 3) : "-", status});
   }
   md << "## Controllers\n\n" << sizes.ToString() << "\n";
+  for (const Run& run : runs) {
+    const nlohmann::json& e = controllers_json[run.name];
+    if (!e.contains("servo_compensation")) continue;
+    md << "`" << run.name << "` drives the servos through a lead (sim/servo_compensation.h): they look like "
+       << sim::FormatSignificant(e["servo_compensation"].value("pole_rad_s", 0.0), 3) << "^2 / (s + "
+       << sim::FormatSignificant(e["servo_compensation"].value("pole_rad_s", 0.0), 3) << ")^2 to its design; its filter "
+       << "states include the lead's two per input.\n\n";
+  }
   for (const auto& name : plotted) {
     md << "## Output `" << name << "`\n\n";
     auto table_for = [&](const std::string& window_name, auto metrics_of) {

@@ -2,14 +2,18 @@
 # mass +20 %, 4 inputs and 4 outputs with the throttle held, a1, b1, a1_fb, b1_fb, lambda_f not
 # measured (the controllers see only the plant's measured outputs), adaptation stopped at 80 s;
 # the augmented adaptive pole placement against the fixed pole placement of the same structure.
-# DEVIATION from the paper: no servo dynamics (the Bezout design with servos is too
-# ill-conditioned on our model, docs/design.md "Tasks 3 and 4"), and nu = 5 (160 parameters)
-# instead of the paper's nu = 3 (96): our linear model has 16 states, and m nu >= n.
+# The simulated plant is the full model with the servos (and their rate limits); the design
+# model leaves them out and the controllers compensate them with a servo lead.
+# DEVIATIONS from the paper: the Bezout design is made without the servo dynamics (with them it
+# is too ill-conditioned on our model, docs/design.md "Tasks 3 and 4"), hence the servo lead;
+# nu = 5 (160 parameters) instead of the paper's nu = 3 (96): our linear model has 16 states,
+# and m nu >= n.
 # Run: heliadapt compare --config examples/task3_vertical_steps_20pct.yaml --out out/task3
 model: {params: xcell60, servos: false}
 plant:
   params: xcell60
-  servos: false
+  servos: true                          # the full model: second-order servos (38.2 rad/s) on every input
+  rate_limits: true
   perturb: {m_e: {scale: 1.2}}
 trim:
   maneuver:
@@ -33,7 +37,7 @@ mfd:
   uncertainty_box: {m_e: 0.2}           # the simulated plant has mass x 1.2
 simulation:
   plant_step: 0.001
-  controller_rate: 100
+  controller_rate: 1000                 # the servo lead needs it (at 100 Hz its 400 rad/s pole is past Nyquist)
   trace_interval: 0.05
 scenario:
   name: task3_vertical_steps_20pct
@@ -70,5 +74,10 @@ controllers:
       w_a_pole: 1.0
       normalization: 1.0
       lyapunov_q0: balanced
+    # The design model has no servos; a lead per input makes the plant's servos look like
+    # 400^2 / (s + 400)^2 (sim/servo_compensation.h). Without it both controllers diverge
+    # within 0.5 s; at 300 rad/s the adaptive one diverges at 23 s (docs/scenarios.md).
+    servo_compensation: &servo_lead {pole: 400}
   fixed_pp:
     design: *bezout_task3
+    servo_compensation: *servo_lead

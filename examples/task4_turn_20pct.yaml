@@ -7,13 +7,16 @@
 # The yaw channel z_yaw = r + psi is commanded as the turn's heading ramp plus its rate:
 # z_yaw(t) = psi_dot_c + psi_c(t), in deg (+ deg/s); the other outputs are held at the
 # 2.5 deg/s trim (the bank for 5 deg/s at 5 ft/s differs by 0.4 deg).
-# DEVIATION from the paper: no servo dynamics (docs/design.md "Tasks 3 and 4"), nu = 5
-# (250 parameters; the paper has 200 with nu = 4).
+# The simulated plant is the full model with the servos (and their rate limits); the design
+# model leaves them out and the controllers compensate them with a servo lead.
+# DEVIATIONS from the paper: the design is made without the servo dynamics (docs/design.md
+# "Tasks 3 and 4"), hence the servo lead; nu = 5 (250 parameters; the paper has 200 with nu = 4).
 # Run: heliadapt compare --config examples/task4_turn_20pct.yaml --out out/task4
 model: {params: xcell60, servos: false}
 plant:
   params: xcell60
-  servos: false
+  servos: true                          # the full model: second-order servos (38.2 rad/s) on every input
+  rate_limits: true
   perturb: {m_e: {scale: 1.2}}
 trim:
   maneuver:
@@ -77,5 +80,10 @@ controllers:
       w_a_pole: 1.0
       normalization: 1.0
       lyapunov_q0: balanced
+    # The design model has no servos; a lead per input makes the plant's servos look like
+    # 400^2 / (s + 400)^2 (sim/servo_compensation.h). Without it both controllers diverge
+    # within 0.5 s; at 300 rad/s the adaptive one diverges at 23 s (docs/scenarios.md).
+    servo_compensation: &servo_lead {pole: 400}
   fixed_pp:
     design: *bezout_task4
+    servo_compensation: *servo_lead

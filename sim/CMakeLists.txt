@@ -1,3 +1,4 @@
 heliadapt_add_module(sim
-  SOURCES closed_loop.cc commands.cc markdown.cc measurement.cc metrics.cc plot.cc rk4.cc trace.cc
+  SOURCES closed_loop.cc commands.cc markdown.cc measurement.cc metrics.cc plot.cc rk4.cc
+    servo_compensation.cc trace.cc
   DEPENDS heliadapt::adapt)

@@ -1,5 +1,6 @@
 // simulate / compare / pipeline end to end (issue 7, issue 8), on the shipped scenario files.
 #include <filesystem>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -152,11 +153,39 @@ TEST(ScenarioCli, Task3AdaptiveRemovesTheVerticalSpeedBias) {
   const auto after = [&](const char* name, const char* metric) {
     return report["controllers"][name]["phases"][1]["metrics"]["w"][metric].get<double>();
   };
-  // Measured: steady-state 0.040 vs 0.894 m/s, rms 0.317 vs 0.927 m/s after the stop at 80 s.
+  // Measured on the plant with servos (lead at 400 rad/s): steady-state 0.046 vs 0.877 m/s, rms
+  // 0.300 vs 0.929 m/s after the stop at 80 s.
   EXPECT_LT(after("adaptive", "steady_state_error"), 0.2 * after("fixed_pp", "steady_state_error"));
   EXPECT_LT(after("adaptive", "rms_error"), 0.6 * after("fixed_pp", "rms_error"));
-  EXPECT_EQ(report["controllers"]["adaptive"]["num_parameters"], 160);  // m = 4, nu = 5
-  EXPECT_EQ(report["controllers"]["fixed_pp"]["num_parameters"], 160);
+  for (const char* name : {"adaptive", "fixed_pp"}) {
+    const auto& c = report["controllers"][name];
+    EXPECT_EQ(c["num_parameters"], 160) << name;  // m = 4, nu = 5
+    EXPECT_EQ(c["servo_compensation"]["pole_rad_s"], 400.0) << name;
+  }
+  fs::remove_all(out);
+}
+
+// The same run without the servo lead: the designs (made without the servos) diverge on the
+// full model, which is why the example has the lead. Measured: both at 0.43 s.
+TEST(ScenarioCli, Task3WithoutTheServoLeadDiverges) {
+  const std::string out = MakeTempDir("e2e_task3_bare");
+  std::string config = ReadText(SourcePath("examples/task3_vertical_steps_20pct.yaml"));
+  std::string bare;
+  std::istringstream lines(config);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("servo_compensation:") == std::string::npos) bare += line + "\n";
+  }
+  ASSERT_NE(bare.size(), config.size());
+  const std::string path = out + "/task3_bare.yaml";
+  WriteText(path, bare);
+  const CliResult r = RunCli({"compare", "--config", path, "--out", out});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const auto report = Report(out + "/compare.json");
+  for (const char* name : {"adaptive", "fixed_pp"}) {
+    const auto& c = report["controllers"][name];
+    EXPECT_EQ(c["diverged"], true) << name;
+    EXPECT_LT(c["divergence"]["time_s"].get<double>(), 5.0) << name;
+  }
   fs::remove_all(out);
 }
 
