@@ -6,3 +6,4 @@ add_test(NAME PackageTest.FindPackageAndLinkDesign
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(PackageTest.FindPackageAndLinkDesign PROPERTIES
   LABELS e2e PASS_REGULAR_EXPRESSION "heliadapt [0-9.]+ u" TIMEOUT 300)
+heliadapt_add_test(golden_trace_cli_test SOURCES golden_trace_cli_test.cc)
