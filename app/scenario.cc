@@ -1,6 +1,7 @@
 #include "app/scenario.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -121,6 +122,7 @@ ScenarioSpec ReadScenario(const ConfigNode& config) {
     spec.cycle_start_s = cycles->GetInRange("start", 0.0, 0.0, 1e6, "s");
   }
   spec.position_reference = node.Get<std::string>("position_reference", "");
+  spec.position_self_reference = node.Get<bool>("position_self_reference", false);
   if (const auto plots = node.OptionalChild("plots")) {
     for (const ConfigNode& p : plots->Elements()) {
       PlotRequest request;
@@ -145,7 +147,8 @@ ScenarioSpec ReadScenario(const ConfigNode& config) {
       Claim claim;
       claim.text = c.Get<std::string>("text");
       claim.metric = c.GetChoice("metric", {"rms_error", "max_error", "steady_state_error", "overshoot", "rise_time",
-                                            "settling_time", "rms_model_error", "position_error"});
+                                            "settling_time", "rms_model_error", "position_error",
+                                            "position_error_self"});
       claim.output = c.Get<std::string>("output", "");
       claim.phase = c.Get<std::string>("phase", "");
       claim.controller = c.Get<std::string>("controller");
@@ -384,15 +387,17 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
                                                 " s (" + run.result.divergence_reason + ")");
   }
 
-  // The position reference: that controller flown on the design model.
-  std::optional<Run> reference_run;
-  if (!scenario.position_reference.empty()) {
+  // The position references: one controller flown on the design model (the nominal path), and
+  // with position_self_reference every controller on the design model (its own nominal path).
+  std::map<std::string, Run> nominal_runs;
+  if (!scenario.position_reference.empty() || scenario.position_self_reference) {
     for (const ControllerSpec& spec : setup.controllers) {
-      if (spec.name != scenario.position_reference) continue;
-      reference_run.emplace();
-      build_and_run(spec, *setup.design_plant, &*reference_run);
+      if (spec.name != scenario.position_reference && !scenario.position_self_reference) continue;
+      build_and_run(spec, *setup.design_plant, &nominal_runs[spec.name]);
     }
   }
+  const Run* reference_run =
+      nominal_runs.count(scenario.position_reference) ? &nominal_runs.at(scenario.position_reference) : nullptr;
 
   // Traces and metrics.
   std::filesystem::create_directories(out_dir / "traces");
@@ -404,11 +409,11 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
       cycles.push_back({"cycle " + std::to_string(cycles.size() + 1), t, std::min(duration, t + scenario.cycle_period_s)});
     }
   }
-  auto position_errors = [&](const Run& run, const std::vector<Phase>& windows) {
+  auto position_errors = [&](const Run& run, const Run* reference, const std::vector<Phase>& windows) {
     nlohmann::json list = nlohmann::json::array();
-    if (!reference_run || !reference_run->simulated || !run.simulated) return list;
+    if (!reference || !reference->simulated || !run.simulated) return list;
     const sim::TraceTable& a = run.result.trace;
-    const sim::TraceTable& b = reference_run->result.trace;
+    const sim::TraceTable& b = reference->result.trace;
     const int ax = a.Find("x"), ay = a.Find("y"), bx = b.Find("x"), by = b.Find("y");
     if (ax < 0 || ay < 0 || bx < 0 || by < 0) return list;
     const std::size_t rows = std::min(a.num_rows(), b.num_rows());
@@ -490,9 +495,10 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
       }
       entry["cycles"] = list;
     }
-    if (reference_run) {
-      std::vector<Phase> windows = cycles.empty() ? std::vector<Phase>{{"whole", 0.0, duration}} : cycles;
-      entry["position_error"] = position_errors(run, windows);
+    const std::vector<Phase> windows = cycles.empty() ? std::vector<Phase>{{"whole", 0.0, duration}} : cycles;
+    if (reference_run) entry["position_error"] = position_errors(run, reference_run, windows);
+    if (scenario.position_self_reference && nominal_runs.count(run.name)) {
+      entry["position_error_self"] = position_errors(run, &nominal_runs.at(run.name), windows);
     }
     const int z = r.trace.Find("z");
     const int z_cmd = r.trace.Find("z_cmd");
@@ -612,9 +618,9 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
   auto metric_of = [&](const std::string& controller, const Claim& claim) -> double {
     if (!controllers_json.contains(controller)) return std::numeric_limits<double>::quiet_NaN();
     const nlohmann::json& entry = controllers_json[controller];
-    if (claim.metric == "position_error") {
-      if (!entry.contains("position_error")) return std::numeric_limits<double>::quiet_NaN();
-      for (const auto& w : entry["position_error"]) {
+    if (claim.metric == "position_error" || claim.metric == "position_error_self") {
+      if (!entry.contains(claim.metric)) return std::numeric_limits<double>::quiet_NaN();
+      for (const auto& w : entry[claim.metric]) {
         if (claim.phase.empty() || w["name"] == claim.phase) return JsonNumber(w["at_end_ft"]);
       }
       return std::numeric_limits<double>::quiet_NaN();
@@ -763,19 +769,25 @@ std::string RunScenario(ScenarioSetup& setup, const std::filesystem::path& out_d
       report["winners_markdown"] = table.ToString();
     }
   }
-  if (reference_run) {
-    md << "## Horizontal position error against the nominal path (" << scenario.position_reference
-       << " on the design model)\n\n";
+  auto position_table = [&](const std::string& key, const std::string& title) {
     sim::MarkdownTable table({"controller", "window", "max [ft]", "at end [ft]"});
     for (const Run& run : runs) {
       const nlohmann::json& e = controllers_json[run.name];
-      if (!e.contains("position_error")) continue;
-      for (const auto& w : e["position_error"]) {
+      if (!e.contains(key)) continue;
+      for (const auto& w : e[key]) {
         table.AddRow({run.name, w["name"].get<std::string>(), sim::FormatSignificant(JsonNumber(w["max_ft"]), 3),
                       sim::FormatSignificant(JsonNumber(w["at_end_ft"]), 3)});
       }
     }
-    md << table.ToString() << "\n";
+    md << "## " << title << "\n\n" << table.ToString() << "\n";
+  };
+  if (reference_run) {
+    position_table("position_error", "Horizontal position error against the nominal path (" +
+                                         scenario.position_reference + " on the design model)");
+  }
+  if (scenario.position_self_reference) {
+    position_table("position_error_self",
+                   "Horizontal displacement by the plant error (each controller against itself on the design model)");
   }
   if (setup.sim_plant->kind() == "quadrotor") {
     sim::MarkdownTable table({"controller", "lowest altitude [m]", "largest drop [m]", "recovery to 5 % [s]",

@@ -16,6 +16,8 @@
 //     cycles: {period: 30, start: 0}                       # optional per-cycle metrics
 //     position_reference: fixed_pp  # optional: horizontal position error of every controller
 //                                   # against this controller flown on the design model
+//     position_self_reference: false  # also: every controller against itself flown on the
+//                                   # design model (what the plant error alone displaces)
 //     plots: [{y: w}, {x: y, y: x, unit: ft, window: [0, 30], title: ...}]
 //     claims: [{text, metric, output, phase, controller, baseline, paper}]
 //   simulation: {plant_step: 0.001, controller_rate: 100, trace_interval: 0.05,
@@ -66,6 +68,7 @@ struct ScenarioSpec {
   std::vector<Phase> phases;
   double cycle_period_s = 0.0, cycle_start_s = 0.0;
   std::string position_reference;
+  bool position_self_reference = false;
   std::vector<PlotRequest> plots;
   std::vector<Claim> claims;
   std::string measure = "outputs";

@@ -54,6 +54,9 @@ scenario:
       ramps: [[0.0, 15.0, 40.0], [15.0, 30.0, 117.5], [30.0, 45.0, 152.5], [45.0, 60.0, 230.0], [60.0, 75.0, 265.0], [75.0, 90.0, 342.5], [90.0, 105.0, 377.5], [105.0, 120.0, 455.0]]
   cycles: {period: 30, start: 0}
   position_reference: fixed_pp
+  # The paper's "displacement from the nominal designed model" read a second way: each
+  # controller against itself flown on the design model (what the mass error alone displaces).
+  position_self_reference: true
   plots:
     - {x: y, y: x, unit: ft, window: [0, 30], title: "first cycle: X_g vs Y_g (ft)"}
     - {x: y, y: x, unit: ft, window: [60, 90], title: "after the stop: X_g vs Y_g (ft)"}
@@ -64,6 +67,13 @@ scenario:
        controller: adaptive, baseline: fixed_pp, paper: "adaptive about 2 ft"}
     - {text: "position error after adaptation stopped (third cycle)", metric: position_error, phase: cycle 3,
        controller: adaptive, baseline: fixed_pp, paper: "learned values keep performing"}
+    - {text: "displacement by the mass error (each against itself on the design model), first cycle",
+       metric: position_error_self, phase: cycle 1, controller: adaptive, baseline: fixed_pp,
+       paper: "fixed 6.5 ft, adaptive < 3 ft"}
+    - {text: "displacement by the mass error, second cycle", metric: position_error_self, phase: cycle 2,
+       controller: adaptive, baseline: fixed_pp, paper: "adaptive about 2 ft"}
+    - {text: "displacement by the mass error after adaptation stopped (third cycle)", metric: position_error_self,
+       phase: cycle 3, controller: adaptive, baseline: fixed_pp, paper: "learned values keep performing"}
 controllers:
   adaptive:
     design: &bezout_task4

@@ -200,8 +200,18 @@ TEST(ScenarioCli, Task4MeasuresThePositionErrorPerCycle) {
     ASSERT_EQ(c["position_error"].size(), 4u) << name;
     EXPECT_GT(c["position_error"][0]["max_ft"].get<double>(), 0.0) << name;
     EXPECT_EQ(c["num_parameters"], 250) << name;  // m = 5, nu = 5
+    ASSERT_EQ(c["position_error_self"].size(), 4u) << name;
   }
-  EXPECT_EQ(report["claims"].size(), 3u);
+  // The fixed controller's nominal path is the position reference: against itself the two
+  // measures agree. Measured: 2.26 ft at the end of cycle 1 both ways; the adaptive controller
+  // 7.49 ft from the fixed one's nominal path, 1.31 ft from its own.
+  const auto& fixed = report["controllers"]["fixed_pp"];
+  EXPECT_NEAR(fixed["position_error_self"][0]["at_end_ft"].get<double>(),
+              fixed["position_error"][0]["at_end_ft"].get<double>(), 1e-9);
+  const auto& adaptive = report["controllers"]["adaptive"];
+  EXPECT_LT(adaptive["position_error_self"][0]["at_end_ft"].get<double>(),
+            adaptive["position_error"][0]["at_end_ft"].get<double>());
+  EXPECT_EQ(report["claims"].size(), 6u);
   fs::remove_all(out);
 }
 
