@@ -154,6 +154,183 @@ Eigen::MatrixXcd FrequencyResponse(const Eigen::MatrixXd& A, const Eigen::Matrix
   return C.cast<std::complex<double>>() * x + D.cast<std::complex<double>>();
 }
 
+// Steps 2-4 of the structure-theorem construction (method.md step 3): T, A_c = T^-1 A T,
+// B_c = T^-1 B (the controllable part when r < n: T is n x r and the least-squares solve
+// projects onto its span, which is A-invariant), the selectors, eq. 26 and the
+// Markov-parameter numerator.
+void BuildByStructureTheorem(const Balanced& bal, const Eigen::MatrixXd& D,
+                             const std::vector<std::vector<Eigen::VectorXd>>& chains,
+                             RightCoprimeMfd* mfd) {
+  const int n = static_cast<int>(bal.A.rows());
+  const int m = static_cast<int>(bal.B.cols());
+  const int p = static_cast<int>(bal.C.rows());
+  const int r = mfd->controllable_rank;
+  int K = 0;
+  for (int mu : mfd->controllability_indices) K = std::max(K, mu);
+  StructureTheoremData& st = mfd->structure;
+  st.T.resize(n, r);
+  std::vector<int> sigma(m);  // sigma_j (0-based column of the last vector of chain j)
+  std::vector<int> chain_start(m);
+  {
+    int col = 0;
+    for (int j = 0; j < m; ++j) {
+      chain_start[j] = col;
+      for (const auto& v : chains[j]) st.T.col(col++) = v;
+      sigma[j] = col - 1;
+    }
+  }
+  // Equilibrate the columns of T before the solve (their norms can differ by decades), then
+  // undo it: T^-1 X = N^-1 (T N^-1)^-1 X with N = diag(column norms).
+  const Eigen::VectorXd column_norms = st.T.colwise().norm().transpose();
+  const Eigen::MatrixXd T_unit = st.T * column_norms.cwiseInverse().asDiagonal();
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(T_unit);
+  auto solve_T = [&](const Eigen::MatrixXd& X) -> Eigen::MatrixXd {
+    return column_norms.cwiseInverse().asDiagonal() * qr.solve(X);
+  };
+  st.Ac = solve_T(bal.A * st.T);
+  st.Bc = solve_T(bal.B);
+
+  // 3. Selectors and eq. 26.
+  st.S_a = Eigen::MatrixXd::Zero(r, m);
+  st.S_li = Eigen::MatrixXd::Zero(m * (K + 1), r);
+  st.S_ld = Eigen::MatrixXd::Zero(m * (K + 1), m);
+  for (int j = 0; j < m; ++j) {
+    st.S_a(sigma[j], j) = 1.0;
+    for (int k = 0; k < mfd->controllability_indices[j]; ++k) st.S_li(k * m + j, chain_start[j] + k) = 1.0;
+    st.S_ld(mfd->controllability_indices[j] * m + j, j) = 1.0;
+  }
+  st.R_prc = st.S_ld - st.S_li * st.Ac * st.S_a;
+  std::vector<Eigen::MatrixXd> R(K + 1);
+  for (int k = 0; k <= K; ++k) R[k] = st.R_prc.middleRows(k * m, m);
+  mfd->Rp = PolynomialMatrix(R);
+
+  // 4. Z_j = sum_{i=1}^{K-j} C A^(i-1) B R_(j+i) + D R_j, j = 0..K.
+  const std::vector<Eigen::MatrixXd> markov = MarkovParameters(bal.A, bal.B, bal.C, D, K + 1);
+  std::vector<Eigen::MatrixXd> Z(K + 1, Eigen::MatrixXd::Zero(p, m));
+  for (int j = 0; j <= K; ++j) {
+    Z[j] = D * R[j];
+    for (int i = 1; i <= K - j; ++i) Z[j].noalias() += markov[i] * R[j + i];
+  }
+  mfd->Zp = PolynomialMatrix(Z);
+}
+
+// The orthogonal construction (MfdConstruction::kOrthogonal). The kept Krylov directions of
+// the scan, in scan order (b_1..b_m, then A b_j for the chains still alive, ...), are
+// orthonormalised one by one: q_l is the part of b_j (level 0) or of A q_prev(l) (level >= 1,
+// prev(l) the direction one level below on the same chain) orthogonal to q_0..q_(l-1),
+// classical Gram-Schmidt applied twice (orthogonal to working precision). Then
+// B = Q_m B1 with B1 upper triangular, and H = Q^T A Q has H(l, i) = 0 for i < prev(l): row
+// l's first nonzero is the pivot H(l, prev(l)) = ||part of A q_prev(l) orthogonal to the
+// earlier q|| > 0. (When r < n, span Q is A-invariant and everything lives on it.)
+// The right kernel of [sI - H, -Q^T B]: with x = Q xi, (sI - A) x = B R_p(s) becomes
+//   row l >= m:  H(l, prev) xi_prev = s xi_l - sum_{i > prev} H(l, i) xi_i
+//   rows 0..m-1: B1 R_p(s) = (s xi - H xi)_(0..m-1).
+// Column j seeds xi = e_(last(j)) (the top of chain j); rows l = r-1 down to m each give one
+// xi_prev(l) from entries with larger index, which are known (prev is increasing in l), then
+// R_p by one triangular solve. Column j of xi has degree <= mu_j - 1 and of R_p exactly mu_j;
+// Gamma_c is upper triangular with diagonal 1 / (B1(j, j) prod H(l, prev(l)) along chain j),
+// so scaling column j by that product makes it unit upper triangular (det R_p monic).
+// Z_p = C Q xi + D R_p. Every step is an orthogonal transformation or a division by a
+// pivot that is a distance between subspaces, never a power of A: this replaces the
+// structure theorem's T^-1 A T, whose condition grows geometrically along a chain.
+// Hand-written rather than SLICOT TB01MD/AB01ND: their staircase pivots with rank-revealing
+// QR, which reorders the inputs' chains, while R_p's column degrees must stay mu_j in the
+// input order of the scan; the recursion needs the scan order exactly.
+void BuildByOrthogonalRecursion(const Balanced& bal, const Eigen::MatrixXd& D, RightCoprimeMfd* mfd) {
+  const int n = static_cast<int>(bal.A.rows());
+  const int m = static_cast<int>(bal.B.cols());
+  const int r = mfd->controllable_rank;
+  const std::vector<int>& mu = mfd->controllability_indices;
+  int K = 0;
+  for (int mu_j : mu) K = std::max(K, mu_j);
+  // Scan order: chain[l], level[l]; prev[l] (-1 at level 0); last[j] = top of chain j.
+  std::vector<int> chain, level, prev, last(m, -1);
+  {
+    std::vector<int> at(m, -1);  // index of the latest direction of chain j
+    for (int k = 0; k < K; ++k) {
+      for (int j = 0; j < m; ++j) {
+        if (mu[j] <= k) continue;
+        chain.push_back(j);
+        level.push_back(k);
+        prev.push_back(at[j]);
+        at[j] = static_cast<int>(chain.size()) - 1;
+      }
+    }
+    last = at;
+  }
+  HELIADAPT_CHECK(static_cast<int>(chain.size()) == r, "scan order does not match the controllable rank");
+  OrthogonalBasisData& ob = mfd->orthogonal;
+  ob.Q = Eigen::MatrixXd::Zero(n, r);
+  ob.min_relative_pivot = 1.0;
+  for (int l = 0; l < r; ++l) {
+    Eigen::VectorXd w = level[l] == 0 ? Eigen::VectorXd(bal.B.col(chain[l])) : Eigen::VectorXd(bal.A * ob.Q.col(prev[l]));
+    const double w_norm = w.norm();
+    for (int pass = 0; pass < 2; ++pass) {
+      const Eigen::VectorXd c = ob.Q.leftCols(l).transpose() * w;
+      w.noalias() -= ob.Q.leftCols(l) * c;
+    }
+    const double pivot = w.norm();
+    HELIADAPT_CHECK(pivot > 0.0 && std::isfinite(pivot), "a kept Krylov direction has no new component");
+    ob.min_relative_pivot = std::min(ob.min_relative_pivot, pivot / w_norm);
+    ob.Q.col(l) = w / pivot;
+  }
+  ob.H = ob.Q.transpose() * (bal.A * ob.Q);
+  ob.B1 = Eigen::MatrixXd((ob.Q.leftCols(m).transpose() * bal.B).triangularView<Eigen::Upper>());
+
+  // The recursion in extended precision (long double: a 64-bit significand on x86-64, binary128
+  // on AArch64; equal to double where the compiler maps it so). Q and H are backward stable in
+  // double (their rounding acts like a perturbation of A of size eps ||A||, harmless here),
+  // but the back substitution divides by pivots down to ~3e-3 relative on the hover model and
+  // its coefficient sums cancel: in double, det R_p deviated from det(sI - A) by 1.6e-10
+  // there, with this recursion in long double by 8e-13 (the rounding of the final
+  // coefficients to double alone costs up to 1e-11 near its lightly damped poles). The cost is
+  // O(r^2 m K) scalar operations.
+  using Extended = long double;
+  using MatrixE = Eigen::Matrix<Extended, Eigen::Dynamic, Eigen::Dynamic>;
+  const MatrixE H = ob.H.cast<Extended>();
+  const MatrixE B1 = ob.B1.cast<Extended>();
+  // xi as coefficient matrices Xi[t] (r x m, power t = 0..K-1).
+  std::vector<MatrixE> Xi(std::max(K, 1), MatrixE::Zero(r, m));
+  for (int j = 0; j < m; ++j) Xi[0](last[j], j) = 1.0L;
+  for (int l = r - 1; l >= m; --l) {
+    const int q = prev[l];
+    const int tail = r - q - 1;
+    const Extended pivot = H(l, q);
+    for (int t = 0; t < K; ++t) {
+      Eigen::Matrix<Extended, 1, Eigen::Dynamic> value = -H.row(l).segment(q + 1, tail) * Xi[t].middleRows(q + 1, tail);
+      if (t >= 1) value += Xi[t - 1].row(l);
+      Xi[t].row(q) = value / pivot;
+    }
+  }
+  // Column scaling to a unit diagonal of Gamma_c.
+  Eigen::Matrix<Extended, Eigen::Dynamic, 1> column_scale(m);
+  for (int j = 0; j < m; ++j) {
+    Extended product = B1(j, j);
+    for (int l = last[j]; level[l] > 0; l = prev[l]) product *= H(l, prev[l]);
+    column_scale[j] = product;
+  }
+  std::vector<MatrixE> R_raw(K + 1);
+  for (int t = 0; t <= K; ++t) {
+    MatrixE Y = MatrixE::Zero(m, m);
+    if (t >= 1) Y += Xi[t - 1].topRows(m);
+    if (t < K) Y.noalias() -= H.topRows(m) * Xi[t];
+    R_raw[t] = B1.triangularView<Eigen::Upper>().solve(Y);
+  }
+  const MatrixE F = column_scale.asDiagonal();
+  const MatrixE CQ = (bal.C * ob.Q).cast<Extended>();
+  const MatrixE DE = D.cast<Extended>();
+  std::vector<Eigen::MatrixXd> R(K + 1), Z(K + 1);
+  for (int t = 0; t <= K; ++t) {
+    const MatrixE Rt = R_raw[t] * F;
+    MatrixE Zt = DE * Rt;
+    if (t < K) Zt.noalias() += CQ * (Xi[t] * F);
+    R[t] = Rt.cast<double>();
+    Z[t] = Zt.cast<double>();
+  }
+  mfd->Rp = PolynomialMatrix(R);
+  mfd->Zp = PolynomialMatrix(Z);
+}
+
 std::string FormatIndices(const std::vector<int>& indices) {
   std::ostringstream out;
   out << "[";
@@ -181,6 +358,9 @@ const char* TerminationName(MfdTermination termination) {
 }
 
 std::string MfdOptions::Validate() const {
+  if (construction != MfdConstruction::kOrthogonal && construction != MfdConstruction::kStructureTheorem) {
+    return "construction: must be kOrthogonal or kStructureTheorem";
+  }
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) return "rank_tolerance: must be in (0, 1)";
   if (!(rank_margin_factor >= 1.0)) return "rank_margin_factor: must be >= 1";
   if (!(markov_zero_tolerance > 0.0 && markov_zero_tolerance < 1.0)) {
@@ -242,6 +422,7 @@ RightCoprimeMfd ComputeRightCoprimeMfd(const Eigen::MatrixXd& A, const Eigen::Ma
 
   const Balanced bal = Balance(A, B, C, options.balance);
   RightCoprimeMfd mfd;
+  mfd.construction = options.construction;
   mfd.structure.state_scaling = bal.scale;
 
   // 1. Controllability indices and the chains b_j, A b_j, ..., A^(mu_j-1) b_j.
@@ -292,56 +473,11 @@ RightCoprimeMfd ComputeRightCoprimeMfd(const Eigen::MatrixXd& A, const Eigen::Ma
     return mfd;
   }
 
-  // 2. T, A_c = T^-1 A T, B_c = T^-1 B (the controllable part when r < n: T is n x r and the
-  // least-squares solve projects onto its span, which is A-invariant).
-  const int r = mfd.controllable_rank;
-  int K = 0;
-  for (int mu : mfd.controllability_indices) K = std::max(K, mu);
-  StructureTheoremData& st = mfd.structure;
-  st.T.resize(n, r);
-  std::vector<int> sigma(m);  // sigma_j (0-based column of the last vector of chain j)
-  std::vector<int> chain_start(m);
-  {
-    int col = 0;
-    for (int j = 0; j < m; ++j) {
-      chain_start[j] = col;
-      for (const auto& v : chains[j]) st.T.col(col++) = v;
-      sigma[j] = col - 1;
-    }
+  if (options.construction == MfdConstruction::kStructureTheorem) {
+    BuildByStructureTheorem(bal, D, chains, &mfd);
+  } else {
+    BuildByOrthogonalRecursion(bal, D, &mfd);
   }
-  // Equilibrate the columns of T before the solve (their norms can differ by decades), then
-  // undo it: T^-1 X = N^-1 (T N^-1)^-1 X with N = diag(column norms).
-  const Eigen::VectorXd column_norms = st.T.colwise().norm().transpose();
-  const Eigen::MatrixXd T_unit = st.T * column_norms.cwiseInverse().asDiagonal();
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(T_unit);
-  auto solve_T = [&](const Eigen::MatrixXd& X) -> Eigen::MatrixXd {
-    return column_norms.cwiseInverse().asDiagonal() * qr.solve(X);
-  };
-  st.Ac = solve_T(bal.A * st.T);
-  st.Bc = solve_T(bal.B);
-
-  // 3. Selectors and eq. 26.
-  st.S_a = Eigen::MatrixXd::Zero(r, m);
-  st.S_li = Eigen::MatrixXd::Zero(m * (K + 1), r);
-  st.S_ld = Eigen::MatrixXd::Zero(m * (K + 1), m);
-  for (int j = 0; j < m; ++j) {
-    st.S_a(sigma[j], j) = 1.0;
-    for (int k = 0; k < mfd.controllability_indices[j]; ++k) st.S_li(k * m + j, chain_start[j] + k) = 1.0;
-    st.S_ld(mfd.controllability_indices[j] * m + j, j) = 1.0;
-  }
-  st.R_prc = st.S_ld - st.S_li * st.Ac * st.S_a;
-  std::vector<Eigen::MatrixXd> R(K + 1);
-  for (int k = 0; k <= K; ++k) R[k] = st.R_prc.middleRows(k * m, m);
-  mfd.Rp = PolynomialMatrix(R);
-
-  // 4. Z_j = sum_{i=1}^{K-j} C A^(i-1) B R_(j+i) + D R_j, j = 0..K.
-  const std::vector<Eigen::MatrixXd> markov = MarkovParameters(bal.A, bal.B, bal.C, D, K + 1);
-  std::vector<Eigen::MatrixXd> Z(K + 1, Eigen::MatrixXd::Zero(p, m));
-  for (int j = 0; j <= K; ++j) {
-    Z[j] = D * R[j];
-    for (int i = 1; i <= K - j; ++i) Z[j].noalias() += markov[i] * R[j + i];
-  }
-  mfd.Zp = PolynomialMatrix(Z);
   if (summary) summary->time_mfd_s = SecondsSince(start);
   return mfd;
 }

@@ -27,7 +27,22 @@
 
 namespace heliadapt::mfd {
 
+/// How R_p and Z_p are built once the controllability indices are known (both give R_p column
+/// reduced with column degrees mu_j and a unit upper-triangular Gamma_c, so det R_p is monic).
+enum class MfdConstruction {
+  /// Orthonormal basis of the same nested Krylov spaces (block Arnoldi in the scan order,
+  /// Gram-Schmidt twice), Q^T A Q block Hessenberg; the right kernel [X; R_p] of
+  /// [sI - A, -B] by back substitution on the subdiagonal pivots (see mfd.cc). Default:
+  /// backward stable, no Krylov-matrix conditioning.
+  kOrthogonal,
+  /// The structure-theorem construction of method.md step 3 (T of Krylov chains, eq. 26,
+  /// Markov-parameter numerator); fills RightCoprimeMfd::structure. Its accuracy falls with
+  /// the condition of T (single input: a companion basis, 1e-10 at n = 20).
+  kStructureTheorem,
+};
+
 struct MfdOptions {
+  MfdConstruction construction = MfdConstruction::kOrthogonal;
   /// Balance the state coordinates of (A, B, C) before the rank scans (SLICOT TB01ID; see
   /// mfd.cc for why a system balancing and not LAPACK dgebal).
   bool balance = true;
@@ -69,6 +84,16 @@ struct RankScan {
   double max_rejected_singular_value = 0.0;
 };
 
+/// The orthogonal construction's pieces (balanced coordinates, r = controllable rank).
+struct OrthogonalBasisData {
+  Eigen::MatrixXd Q;   ///< n x r orthonormal, column l spans the l-th kept Krylov direction
+  Eigen::MatrixXd H;   ///< r x r, Q^T A Q (block upper Hessenberg: A q_l in span q_0..q_next(l))
+  Eigen::MatrixXd B1;  ///< m x m, upper triangular with B = Q.leftCols(m) B1
+  /// Smallest pivot |H(l, prev(l))| / ||A q_prev(l)|| (or |B1(j, j)| / ||b_j||) of the
+  /// recursion: the relative distance of a new Krylov direction to the ones before it.
+  double min_relative_pivot = 1.0;
+};
+
 /// The structure-theorem pieces of method.md step 3 (in the balanced coordinates).
 struct StructureTheoremData {
   Eigen::MatrixXd T;     ///< n x n, chains [b_j, A b_j, ..., A^(mu_j-1) b_j]
@@ -81,9 +106,9 @@ struct StructureTheoremData {
   Eigen::VectorXd state_scaling;  ///< balancing: x = diag(state_scaling) x_balanced
 };
 
-/// W_p = Z_p R_p^-1 with R_p column reduced (Gamma_c unit upper triangular: column j holds the
-/// coefficients of A^mu_j b_j on the chains scanned before it), column degrees mu_j, and
-/// det R_p = det(sI - A) when (A, B) is controllable.
+/// W_p = Z_p R_p^-1 with R_p column reduced (Gamma_c unit upper triangular; structure theorem:
+/// column j holds the coefficients of A^mu_j b_j on the chains scanned before it), column
+/// degrees mu_j, and det R_p = det(sI - A) when (A, B) is controllable.
 struct RightCoprimeMfd {
   PolynomialMatrix Zp;  ///< p x m, column j of degree < mu_j (== mu_j when D != 0)
   PolynomialMatrix Rp;  ///< m x m
@@ -94,7 +119,9 @@ struct RightCoprimeMfd {
   int observable_rank = 0;
   RankScan controllability_scan;
   RankScan observability_scan;
-  StructureTheoremData structure;
+  MfdConstruction construction = MfdConstruction::kOrthogonal;
+  StructureTheoremData structure;  ///< filled by kStructureTheorem (state_scaling always)
+  OrthogonalBasisData orthogonal;  ///< filled by kOrthogonal
 };
 
 /// Checks of one MFD against its state-space model.

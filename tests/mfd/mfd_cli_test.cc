@@ -75,9 +75,10 @@ TEST(MfdCliTest, HoverBlendedOutputsReportTheIssueKeys) {
                           "det_Rp_vs_charpoly_rel_err", "min_zero_real_part_over_box"}) {
     EXPECT_TRUE(report.contains(key)) << key;
   }
-  EXPECT_LE(report["reconstruction_residual"].get<double>(), 1e-12);
-  // Measured 3.6e-10 on the hover model (the issue's target is 1e-10; see docs/mfd.md).
-  EXPECT_LE(report["det_Rp_vs_charpoly_rel_err"].get<double>(), 1e-9);
+  // Measured 4.4e-16 and 2.2e-12 with the orthogonal construction (issue targets 1e-12 and
+  // 1e-10; the structure theorem gave 1.9e-15 and 3.6e-10; see docs/mfd.md).
+  EXPECT_LE(report["reconstruction_residual"].get<double>(), 1e-14);
+  EXPECT_LE(report["det_Rp_vs_charpoly_rel_err"].get<double>(), 1e-11);
   EXPECT_EQ(report["uncertainty_box"]["corners"].size(), 4u);
   // Rp is a list of m x m coefficient matrices, lowest power first.
   EXPECT_EQ(report["Rp"][0].size(), 5u);

@@ -93,58 +93,149 @@ TEST(MfdTest, TextbookPlantInteractorAndGain) {
   EXPECT_EQ(analysis.transmission_zeros.zeros.size(), 0);
 }
 
-TEST(MfdTest, RandomSystemsReconstructToRoundOff) {
+// Worst checks of one construction over random systems n <= 20, m = 1..5, p in {1, m, 5},
+// three seeds each, with the structural properties every construction must have.
+struct RandomSweep {
   double worst_residual = 0.0, worst_det = 0.0;
+  double worst_single_input_residual = 0.0, worst_single_input_det = 0.0;  // m = 1, n >= 10
+  int systems = 0;
+};
+
+RandomSweep SweepRandomSystems(MfdConstruction construction) {
+  RandomSweep sweep;
+  MfdOptions options;
+  options.construction = construction;
   unsigned seed = 1;
-  for (int n : {1, 3, 6, 10, 14, 20}) {
-    for (int m : {1, 2, 3, 5}) {
+  for (int n : {1, 3, 6, 10, 14, 15, 20}) {
+    for (int m : {1, 2, 3, 4, 5}) {
       for (int p : {1, m, 5}) {
-        if (m > n) continue;
-        const System s = RandomSystem(n, m, p, seed++);
-        MfdSummary summary;
-        const RightCoprimeMfd mfd = ComputeRightCoprimeMfd(s.A, s.B, s.C, s.D, MfdOptions{}, &summary);
-        const MfdChecks checks = CheckMfd(mfd, s.A, s.B, s.C, s.D);
-        SCOPED_TRACE("n = " + std::to_string(n) + ", m = " + std::to_string(m) + ", p = " + std::to_string(p));
-        int sum = 0;
-        for (int mu : mfd.controllability_indices) sum += mu;
-        EXPECT_EQ(sum, n);
-        EXPECT_EQ(mfd.Rp.ColumnDegrees(), mfd.controllability_indices);
-        // Gamma_c is unit upper triangular (A^mu_j b_j depends only on vectors scanned before it:
-        // A^mu_j b_i with i < j enter at power mu_j), so det R_p is monic.
-        const Eigen::MatrixXd gamma = mfd.Rp.HighestColumnDegreeCoefficient();
-        EXPECT_MATRIX_NEAR(gamma.diagonal(), Eigen::VectorXd::Ones(m), 1e-13, 0.0);
-        EXPECT_MATRIX_NEAR(Eigen::MatrixXd(gamma.triangularView<Eigen::StrictlyLower>()), Eigen::MatrixXd::Zero(m, m),
-                           1e-10, 0.0);
-        const std::vector<int> z_degrees = mfd.Zp.ColumnDegrees();
-        for (int j = 0; j < m; ++j) EXPECT_LT(z_degrees[j], mfd.controllability_indices[j]);
-        if (m == 1 && n >= 10) {
-          // A single chain of length n >= 10 is a Krylov (companion-form) basis whose condition
-          // grows geometrically with n: the MFD is then only as good as the characteristic
-          // polynomial's coefficients (measured 2e-12 at n = 10, 1e-10 at n = 20). Reported, held to a looser bound.
-          EXPECT_LE(checks.reconstruction_residual, 1e-8);
-          EXPECT_LE(checks.det_Rp_vs_charpoly_rel_err, 1e-8);
-          std::printf("single input n = %d, p = %d: residual %.3g, det rel err %.3g\n", n, p,
-                      checks.reconstruction_residual, checks.det_Rp_vs_charpoly_rel_err);
-          continue;
+        for (int repeat = 0; repeat < 3; ++repeat) {
+          if (m > n) continue;
+          const System s = RandomSystem(n, m, p, seed++);
+          MfdSummary summary;
+          const RightCoprimeMfd mfd = ComputeRightCoprimeMfd(s.A, s.B, s.C, s.D, options, &summary);
+          const MfdChecks checks = CheckMfd(mfd, s.A, s.B, s.C, s.D, options);
+          SCOPED_TRACE("n = " + std::to_string(n) + ", m = " + std::to_string(m) + ", p = " + std::to_string(p) +
+                       ", seed " + std::to_string(seed - 1));
+          ++sweep.systems;
+          int sum = 0;
+          for (int mu : mfd.controllability_indices) sum += mu;
+          EXPECT_EQ(sum, n);
+          EXPECT_EQ(mfd.Rp.ColumnDegrees(), mfd.controllability_indices);
+          // Gamma_c is unit upper triangular, so det R_p is monic.
+          const Eigen::MatrixXd gamma = mfd.Rp.HighestColumnDegreeCoefficient();
+          EXPECT_MATRIX_NEAR(gamma.diagonal(), Eigen::VectorXd::Ones(m), 1e-13, 0.0);
+          EXPECT_MATRIX_NEAR(Eigen::MatrixXd(gamma.triangularView<Eigen::StrictlyLower>()),
+                             Eigen::MatrixXd::Zero(m, m), 1e-10, 0.0);
+          const std::vector<int> z_degrees = mfd.Zp.ColumnDegrees();
+          for (int j = 0; j < m; ++j) EXPECT_LT(z_degrees[j], mfd.controllability_indices[j]);
+          // A random system is minimal with probability one: coprime and observable.
+          EXPECT_TRUE(checks.coprime) << checks.coprimeness_margin;
+          EXPECT_EQ(mfd.observable_rank, n);
+          if (m == 1 && n >= 10) {
+            sweep.worst_single_input_residual = std::max(sweep.worst_single_input_residual, checks.reconstruction_residual);
+            sweep.worst_single_input_det = std::max(sweep.worst_single_input_det, checks.det_Rp_vs_charpoly_rel_err);
+          } else {
+            sweep.worst_residual = std::max(sweep.worst_residual, checks.reconstruction_residual);
+            sweep.worst_det = std::max(sweep.worst_det, checks.det_Rp_vs_charpoly_rel_err);
+          }
         }
-        EXPECT_LE(checks.reconstruction_residual, 1e-12);
-        EXPECT_LE(checks.det_Rp_vs_charpoly_rel_err, 1e-10);
-        worst_residual = std::max(worst_residual, checks.reconstruction_residual);
-        worst_det = std::max(worst_det, checks.det_Rp_vs_charpoly_rel_err);
-        // A random system is minimal with probability one: coprime and observable.
-        EXPECT_TRUE(checks.coprime) << checks.coprimeness_margin;
-        EXPECT_EQ(mfd.observable_rank, n);
       }
     }
   }
-  std::printf("random systems n <= 20, m <= 5 (except m = 1, n >= 10): worst reconstruction residual %.3g, worst det rel err %.3g\n",
-              worst_residual, worst_det);
+  return sweep;
+}
+
+TEST(MfdTest, RandomSystemsReconstructToRoundOff) {
+  // The default (orthogonal) construction meets issue 5's targets (1e-12, 1e-10) everywhere,
+  // single input included (measured worst over 261 systems: residual 1.0e-13, det 7.3e-13).
+  const RandomSweep sweep = SweepRandomSystems(MfdConstruction::kOrthogonal);
+  std::printf("orthogonal, %d random systems n <= 20, m <= 5: worst residual %.3g (m = 1, n >= 10: %.3g), worst det "
+              "rel err %.3g (m = 1, n >= 10: %.3g)\n",
+              sweep.systems, sweep.worst_residual, sweep.worst_single_input_residual, sweep.worst_det,
+              sweep.worst_single_input_det);
+  EXPECT_LE(std::max(sweep.worst_residual, sweep.worst_single_input_residual), 5e-13);
+  EXPECT_LE(std::max(sweep.worst_det, sweep.worst_single_input_det), 5e-12);
+}
+
+TEST(MfdTest, StructureTheoremConstructionIsKeptAsAnOption) {
+  // The structure-theorem construction: a single chain of length n >= 10 is a Krylov
+  // (companion-form) basis whose condition grows geometrically with n, so it is held to a
+  // looser bound there (measured up to 3.9e-9 at n = 20); elsewhere its residual meets the
+  // target (3.5e-13) but its det R_p does not always (9.2e-10).
+  const RandomSweep sweep = SweepRandomSystems(MfdConstruction::kStructureTheorem);
+  std::printf("structure theorem, %d random systems: worst residual %.3g (m = 1, n >= 10: %.3g), worst det rel err "
+              "%.3g (m = 1, n >= 10: %.3g)\n",
+              sweep.systems, sweep.worst_residual, sweep.worst_single_input_residual, sweep.worst_det,
+              sweep.worst_single_input_det);
+  EXPECT_LE(sweep.worst_residual, 2e-12);
+  EXPECT_LE(sweep.worst_det, 5e-9);
+  EXPECT_LE(sweep.worst_single_input_residual, 2e-8);
+  EXPECT_LE(sweep.worst_single_input_det, 2e-8);
+}
+
+TEST(MfdTest, OrthogonalConstructionSolvesTheKernelEquationCoefficientwise) {
+  // With C = I the numerator is X(s) itself: (sI - A) X(s) = B R_p(s) holds power by power,
+  // X_(k-1) - A X_k - B R_k = 0 (checked in the balanced coordinates, balance = false).
+  for (const auto& [n, m] : std::vector<std::pair<int, int>>{{7, 3}, {20, 1}, {20, 5}, {12, 4}}) {
+    SCOPED_TRACE("n = " + std::to_string(n) + ", m = " + std::to_string(m));
+    const System s = RandomSystem(n, m, 1, 500 + n + m);
+    MfdOptions options;
+    options.balance = false;
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+    const RightCoprimeMfd mfd = ComputeRightCoprimeMfd(s.A, s.B, I, Eigen::MatrixXd::Zero(n, m), options);
+    ASSERT_EQ(mfd.construction, MfdConstruction::kOrthogonal);
+    const int K = mfd.Rp.degree();
+    double scale = 0.0;
+    for (int k = 0; k <= K; ++k) scale = std::max({scale, mfd.Rp.coefficient(k).norm(), mfd.Zp.coefficient(k).norm()});
+    for (int k = 0; k <= K + 1; ++k) {
+      const Eigen::MatrixXd previous = k > 0 ? mfd.Zp.coefficient(k - 1) : Eigen::MatrixXd::Zero(n, m);
+      const Eigen::MatrixXd residual = previous - s.A * mfd.Zp.coefficient(k) - s.B * mfd.Rp.coefficient(k);
+      EXPECT_LE(residual.norm(), 1e-13 * scale) << "power " << k;
+    }
+    // The basis: orthonormal, A Q = Q H (controllable: Q square), B = Q_m B1 with B1 upper
+    // triangular, and every subdiagonal pivot a relative distance in (0, 1].
+    const OrthogonalBasisData& ob = mfd.orthogonal;
+    EXPECT_MATRIX_NEAR(ob.Q.transpose() * ob.Q, Eigen::MatrixXd::Identity(n, n), 1e-14, 0.0);
+    EXPECT_MATRIX_NEAR(s.A * ob.Q, ob.Q * ob.H, 1e-13, 0.0);
+    EXPECT_MATRIX_NEAR(ob.Q.leftCols(m) * ob.B1, s.B, 1e-13, 0.0);
+    EXPECT_MATRIX_NEAR(Eigen::MatrixXd(ob.B1.triangularView<Eigen::StrictlyLower>()), Eigen::MatrixXd::Zero(m, m), 0.0,
+                       0.0);
+    EXPECT_GT(ob.min_relative_pivot, 0.0);
+    EXPECT_LE(ob.min_relative_pivot, 1.0);
+    // Single input: H is upper Hessenberg (entries below the subdiagonal at round-off).
+    if (m == 1) {
+      for (int i = 2; i < n; ++i)
+        for (int j = 0; j < i - 1; ++j) EXPECT_LE(std::abs(ob.H(i, j)), 1e-14) << i << ", " << j;
+    }
+  }
+}
+
+TEST(MfdTest, BothConstructionsGiveTheSameTransferFunction) {
+  const System s = RandomSystem(9, 3, 2, 77);
+  MfdOptions structure;
+  structure.construction = MfdConstruction::kStructureTheorem;
+  const RightCoprimeMfd a = ComputeRightCoprimeMfd(s.A, s.B, s.C, s.D);
+  const RightCoprimeMfd b = ComputeRightCoprimeMfd(s.A, s.B, s.C, s.D, structure);
+  EXPECT_EQ(a.controllability_indices, b.controllability_indices);
+  EXPECT_EQ(b.construction, MfdConstruction::kStructureTheorem);
+  EXPECT_EQ(a.structure.T.size(), 0);  // the structure-theorem pieces only with that option
+  for (const double omega : {0.1, 1.0, 10.0}) {
+    const std::complex<double> s0(0.2, omega);
+    const Eigen::MatrixXcd wa = a.Zp.Evaluate(s0) * a.Rp.Evaluate(s0).partialPivLu().inverse();
+    const Eigen::MatrixXcd wb = b.Zp.Evaluate(s0) * b.Rp.Evaluate(s0).partialPivLu().inverse();
+    EXPECT_LT((wa - wb).norm(), 1e-12 * wb.norm());
+    const std::complex<double> da = a.Rp.Evaluate(s0).partialPivLu().determinant();
+    const std::complex<double> db = b.Rp.Evaluate(s0).partialPivLu().determinant();
+    EXPECT_LT(std::abs(da - db), 1e-12 * std::abs(db));
+  }
 }
 
 TEST(MfdTest, StructureTheoremMatricesSatisfyTheirDefinitions) {
   const System s = RandomSystem(7, 3, 2, 42);
   MfdOptions options;
   options.balance = false;  // so that T is in the given coordinates
+  options.construction = MfdConstruction::kStructureTheorem;
   const RightCoprimeMfd mfd = ComputeRightCoprimeMfd(s.A, s.B, s.C, s.D, options);
   const StructureTheoremData& st = mfd.structure;
   EXPECT_EQ(mfd.controllability_indices, (std::vector<int>{3, 2, 2}));  // generic indices for n = 7, m = 3
@@ -352,6 +443,9 @@ TEST(MfdTest, OptionsValidateNamesTheField) {
   options = MfdOptions{};
   options.precompensator_pole_rad_s = -1.0;
   EXPECT_EQ(options.Validate().rfind("precompensator_pole_rad_s", 0), 0u);
+  options = MfdOptions{};
+  options.construction = static_cast<MfdConstruction>(7);
+  EXPECT_EQ(options.Validate().rfind("construction", 0), 0u);
   const MfdAnalysis analysis = AnalyzeLinearModel(ToModel(TextbookPlant()), Eigen::MatrixXd(), options);
   EXPECT_EQ(analysis.summary.termination, MfdTermination::kInvalidOptions);
 }
