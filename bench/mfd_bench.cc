@@ -1,10 +1,19 @@
-// MFD plus compensators (issue 5 target: under 5 ms) for a 5-input, 5-output, 14-state model
-// (random well-scaled, the helicopter's reduced size at hover).
+// MFD plus compensators (issue 5 target: under 5 ms for linearize + MFD + compensators of the
+// 5x5 helicopter): the X-Cell 60 at hover (trim solved once, outside the timed loop) and a
+// random well-scaled 5-input, 5-output, 14-state model (the helicopter's reduced size), with
+// both MFD constructions.
+#include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
+#include "core/data_path.h"
+#include "heli_model/model_factory.h"
+#include "linearize/linearize.h"
 #include "mfd/mfd.h"
+#include "trim/trim.h"
 
 namespace {
 
@@ -22,14 +31,106 @@ heliadapt::linearize::LinearModel RandomModel(int n, int m, int p, unsigned seed
   return model;
 }
 
-void BM_RightCoprimeMfd_n14_m5(benchmark::State& state) {
-  const auto model = RandomModel(14, 5, 5, 1);
+struct Hover {
+  std::unique_ptr<heliadapt::model::Plant> plant;
+  Eigen::VectorXd x0, u0;
+};
+
+const Hover& HoverPoint() {
+  static const Hover hover = [] {
+    const auto file = heliadapt::ResolveModelFile("xcell60");
+    if (file.empty()) throw std::runtime_error("xcell60 parameter file not found");
+    Hover h;
+    h.plant = heliadapt::model::MakePlant(file);
+    const auto trim = heliadapt::trim::SolveTrim(*h.plant, heliadapt::trim::MakeHoverManeuver(*h.plant),
+                                                 heliadapt::trim::TrimOptions());
+    if (!trim.ok) throw std::runtime_error("hover trim failed: " + trim.message);
+    h.x0 = trim.x0;
+    h.u0 = trim.u0;
+    return h;
+  }();
+  return hover;
+}
+
+// The blended outputs of examples/mfd_hover.yaml: p + phi + 0.1 v, q + theta - 0.1 u,
+// r + psi, w, Omega.
+Eigen::MatrixXd BlendedPostcompensator(const heliadapt::linearize::LinearModel& model) {
+  auto column = [&](const std::string& name) {
+    for (int i = 0; i < model.num_outputs(); ++i)
+      if (model.outputs[i].name == name) return i;
+    throw std::runtime_error("no output " + name);
+  };
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(5, model.num_outputs());
+  T(0, column("p")) = 1.0, T(0, column("phi")) = 1.0, T(0, column("v")) = 0.1;
+  T(1, column("q")) = 1.0, T(1, column("theta")) = 1.0, T(1, column("u")) = -0.1;
+  T(2, column("r")) = 1.0, T(2, column("psi")) = 1.0;
+  T(3, column("w")) = 1.0;
+  T(4, column("Omega")) = 1.0;
+  return T;
+}
+
+// What `heliadapt mfd` does per operating point on the helicopter: Linearize() (Jacobian,
+// checks, reductions) and the whole MFD analysis with the blended postcompensator.
+void BM_HoverLinearizeMfdCompensators(benchmark::State& state) {
+  const Hover& hover = HoverPoint();
+  const heliadapt::linearize::LinearizeOptions options;
+  const auto first = heliadapt::linearize::Linearize(*hover.plant, hover.x0, hover.u0, options);
+  const Eigen::MatrixXd T = BlendedPostcompensator(first.model);
   for (auto _ : state) {
-    auto mfd = heliadapt::mfd::ComputeRightCoprimeMfd(model.A, model.B, model.C, model.D);
+    auto result = heliadapt::linearize::Linearize(*hover.plant, hover.x0, hover.u0, options);
+    auto analysis = heliadapt::mfd::AnalyzeLinearModel(result.model, T, {});
+    benchmark::DoNotOptimize(analysis);
+  }
+}
+BENCHMARK(BM_HoverLinearizeMfdCompensators)->Unit(benchmark::kMicrosecond);
+
+void BM_HoverAnalyzeOnly(benchmark::State& state) {
+  const Hover& hover = HoverPoint();
+  const auto result = heliadapt::linearize::Linearize(*hover.plant, hover.x0, hover.u0, {});
+  const Eigen::MatrixXd T = BlendedPostcompensator(result.model);
+  for (auto _ : state) {
+    auto analysis = heliadapt::mfd::AnalyzeLinearModel(result.model, T, {});
+    benchmark::DoNotOptimize(analysis);
+  }
+}
+BENCHMARK(BM_HoverAnalyzeOnly)->Unit(benchmark::kMicrosecond);
+
+void BM_HoverCheckMfd(benchmark::State& state) {
+  const Hover& hover = HoverPoint();
+  const auto result = heliadapt::linearize::Linearize(*hover.plant, hover.x0, hover.u0, {});
+  const auto& m = result.model;
+  const auto mfd = heliadapt::mfd::ComputeRightCoprimeMfd(m.A, m.B, m.C, m.D);
+  for (auto _ : state) {
+    auto checks = heliadapt::mfd::CheckMfd(mfd, m.A, m.B, m.C, m.D);
+    benchmark::DoNotOptimize(checks);
+  }
+}
+BENCHMARK(BM_HoverCheckMfd)->Unit(benchmark::kMicrosecond);
+
+void BM_HoverMfdOnly(benchmark::State& state) {
+  const Hover& hover = HoverPoint();
+  const auto result = heliadapt::linearize::Linearize(*hover.plant, hover.x0, hover.u0, {});
+  heliadapt::mfd::MfdOptions options;
+  options.construction = static_cast<heliadapt::mfd::MfdConstruction>(state.range(0));
+  const auto& m = result.model;
+  for (auto _ : state) {
+    auto mfd = heliadapt::mfd::ComputeRightCoprimeMfd(m.A, m.B, m.C, m.D, options);
     benchmark::DoNotOptimize(mfd);
   }
 }
-BENCHMARK(BM_RightCoprimeMfd_n14_m5)->Unit(benchmark::kMicrosecond);
+// 0: orthogonal (default), 1: structure theorem.
+BENCHMARK(BM_HoverMfdOnly)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_RightCoprimeMfd_n14_m5(benchmark::State& state) {
+  const auto model = RandomModel(14, 5, 5, 1);
+  heliadapt::mfd::MfdOptions options;
+  options.construction = static_cast<heliadapt::mfd::MfdConstruction>(state.range(0));
+  for (auto _ : state) {
+    auto mfd = heliadapt::mfd::ComputeRightCoprimeMfd(model.A, model.B, model.C, model.D, options);
+    benchmark::DoNotOptimize(mfd);
+  }
+}
+BENCHMARK(BM_RightCoprimeMfd_n14_m5)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // MFD, checks on the frequency grid, relative degrees, interactor, W_c, K_p-bar and
 // transmission zeros: what `heliadapt mfd` does per operating point.
