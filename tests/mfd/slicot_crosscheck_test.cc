@@ -1,4 +1,4 @@
-// Cross-check of the structure-theorem MFD against SLICOT TB03AD (an independent orthogonal
+// Cross-check of our MFD (both constructions) against SLICOT TB03AD (an independent orthogonal
 // structure-theorem algorithm). The two representations agree only up to a unimodular right
 // factor, so they are compared through what is invariant: frequency responses, the (sorted)
 // column degrees, and the monic determinants of the denominators — never raw coefficients.
@@ -69,10 +69,11 @@ Tb03adResult RightFractionBySlicot(const Eigen::MatrixXd& A, const Eigen::Matrix
 }
 
 TEST(SlicotCrossCheckTest, FrequencyResponsesColumnDegreesAndDeterminantsAgreeWithTb03ad) {
-  double worst_response = 0.0, worst_det = 0.0;
+  // Worst differences per construction (0: orthogonal, 1: structure theorem).
+  double worst_response[2] = {0.0, 0.0}, worst_det[2] = {0.0, 0.0};
   unsigned seed = 100;
   for (const auto& [n, m, p] : std::vector<std::tuple<int, int, int>>{
-           {4, 2, 2}, {8, 3, 3}, {12, 4, 2}, {14, 5, 5}, {20, 5, 3}}) {
+           {4, 2, 2}, {8, 3, 3}, {12, 4, 2}, {14, 5, 5}, {20, 5, 3}, {15, 1, 2}, {20, 1, 1}}) {
     SCOPED_TRACE("n = " + std::to_string(n) + ", m = " + std::to_string(m) + ", p = " + std::to_string(p));
     std::mt19937 rng(seed++);
     std::normal_distribution<double> normal;
@@ -81,33 +82,41 @@ TEST(SlicotCrossCheckTest, FrequencyResponsesColumnDegreesAndDeterminantsAgreeWi
     };
     const Eigen::MatrixXd A = random(n, n) / std::sqrt(double(n)), B = random(n, m), C = random(p, n);
     const Eigen::MatrixXd D = Eigen::MatrixXd::Zero(p, m);
-    const RightCoprimeMfd ours = ComputeRightCoprimeMfd(A, B, C, D);
     const Tb03adResult slicot = RightFractionBySlicot(A, B, C);
-    ASSERT_EQ(slicot.info, 0);
-    EXPECT_EQ(slicot.nr, n);  // random systems are minimal
-    std::vector<int> our_degrees = ours.controllability_indices;
-    std::sort(our_degrees.rbegin(), our_degrees.rend());
-    EXPECT_EQ(slicot.index, our_degrees);
-    EXPECT_EQ(slicot.P.ColumnDegrees(), slicot.index);
+    for (int c = 0; c < 2; ++c) {
+      MfdOptions options;
+      options.construction = c == 0 ? MfdConstruction::kOrthogonal : MfdConstruction::kStructureTheorem;
+      const RightCoprimeMfd ours = ComputeRightCoprimeMfd(A, B, C, D, options);
+      ASSERT_EQ(slicot.info, 0);
+      EXPECT_EQ(slicot.nr, n);  // random systems are minimal
+      std::vector<int> our_degrees = ours.controllability_indices;
+      std::sort(our_degrees.rbegin(), our_degrees.rend());
+      EXPECT_EQ(slicot.index, our_degrees);
+      EXPECT_EQ(slicot.P.ColumnDegrees(), slicot.index);
 
-    for (const double omega : {0.01, 0.1, 0.7, 1.0, 3.0, 10.0, 100.0}) {
-      const std::complex<double> s(0.05, omega);
-      const Eigen::MatrixXcd ours_w = ours.Zp.Evaluate(s) * ours.Rp.Evaluate(s).partialPivLu().inverse();
-      const Eigen::MatrixXcd slicot_w = slicot.Q.Evaluate(s) * slicot.P.Evaluate(s).partialPivLu().inverse();
-      worst_response = std::max(worst_response, (ours_w - slicot_w).norm() / slicot_w.norm());
-      // Normalised determinants: det P / (leading coefficient of det P) against det R_p
-      // (already monic: Gamma_c = I).
-      const double lead = slicot.P.HighestColumnDegreeCoefficient().determinant();
-      const std::complex<double> det_slicot = slicot.P.Evaluate(s).partialPivLu().determinant() / lead;
-      const std::complex<double> det_ours = ours.Rp.Evaluate(s).partialPivLu().determinant();
-      worst_det = std::max(worst_det, std::abs(det_ours - det_slicot) / std::abs(det_ours));
+      for (const double omega : {0.01, 0.1, 0.7, 1.0, 3.0, 10.0, 100.0}) {
+        const std::complex<double> s(0.05, omega);
+        const Eigen::MatrixXcd ours_w = ours.Zp.Evaluate(s) * ours.Rp.Evaluate(s).partialPivLu().inverse();
+        const Eigen::MatrixXcd slicot_w = slicot.Q.Evaluate(s) * slicot.P.Evaluate(s).partialPivLu().inverse();
+        worst_response[c] = std::max(worst_response[c], (ours_w - slicot_w).norm() / slicot_w.norm());
+        // Normalised determinants: det P / (leading coefficient of det P) against det R_p
+        // (already monic: Gamma_c unit upper triangular).
+        const double lead = slicot.P.HighestColumnDegreeCoefficient().determinant();
+        const std::complex<double> det_slicot = slicot.P.Evaluate(s).partialPivLu().determinant() / lead;
+        const std::complex<double> det_ours = ours.Rp.Evaluate(s).partialPivLu().determinant();
+        worst_det[c] = std::max(worst_det[c], std::abs(det_ours - det_slicot) / std::abs(det_ours));
+      }
     }
   }
-  std::printf("TB03AD agreement: worst relative frequency-response difference %.3g, worst normalised "
-              "determinant difference %.3g\n",
-              worst_response, worst_det);
-  EXPECT_LT(worst_response, 1e-10);
-  EXPECT_LT(worst_det, 1e-10);
+  std::printf("TB03AD agreement (orthogonal / structure theorem): worst relative frequency-response difference "
+              "%.3g / %.3g, worst normalised determinant difference %.3g / %.3g\n",
+              worst_response[0], worst_response[1], worst_det[0], worst_det[1]);
+  // Measured 1.6e-14 / 1.8e-14 (orthogonal) and 3.3e-11 / 3.5e-11 (structure theorem, from the
+  // single-input cases n = 15, 20).
+  EXPECT_LT(worst_response[0], 1e-12);
+  EXPECT_LT(worst_det[0], 1e-12);
+  EXPECT_LT(worst_response[1], 1e-10);
+  EXPECT_LT(worst_det[1], 1e-10);
 }
 
 }  // namespace
