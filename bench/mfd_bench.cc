@@ -71,9 +71,12 @@ Eigen::MatrixXd BlendedPostcompensator(const heliadapt::linearize::LinearModel& 
 
 // What `heliadapt mfd` does per operating point on the helicopter: Linearize() (Jacobian,
 // checks, reductions) and the whole MFD analysis with the blended postcompensator.
+// Arg 0: the linearize defaults (with the minimal-realization check: TB01PD orders, PBH
+// margins); arg 1: reduce.minimal = off.
 void BM_HoverLinearizeMfdCompensators(benchmark::State& state) {
   const Hover& hover = HoverPoint();
-  const heliadapt::linearize::LinearizeOptions options;
+  heliadapt::linearize::LinearizeOptions options;
+  if (state.range(0) == 1) options.reduce.minimal = "off";
   const auto first = heliadapt::linearize::Linearize(*hover.plant, hover.x0, hover.u0, options);
   const Eigen::MatrixXd T = BlendedPostcompensator(first.model);
   for (auto _ : state) {
@@ -82,7 +85,7 @@ void BM_HoverLinearizeMfdCompensators(benchmark::State& state) {
     benchmark::DoNotOptimize(analysis);
   }
 }
-BENCHMARK(BM_HoverLinearizeMfdCompensators)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HoverLinearizeMfdCompensators)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_HoverAnalyzeOnly(benchmark::State& state) {
   const Hover& hover = HoverPoint();
