@@ -2,11 +2,16 @@
 // Right coprime matrix fraction description of a linear model and the compensators of the
 // paper's section III.B.2-5 (eqs. 19, 24, 26-33):
 //   W_p(s) = C (sI - A)^-1 B + D = Z_p(s) R_p(s)^-1                       (eqs. 19, 24)
-// built with the structure-theorem construction of method.md step 3 (Bingulac &
-// VanLandingham): controllability indices mu_j, T = [b_1 .. A^(mu_1-1) b_1 | b_2 ...],
-// A_c = T^-1 A T, selectors S_a, S_li, S_ld, R_prc = S_ld - S_li A_c S_a (eq. 26), and the
-// numerator from Markov parameters Z_j = sum_{i=1}^{K-j} C A^(i-1) B R_(j+i) (+ D R_j),
-// which replaces eqs. 27-28 without adjugates.
+// with the controllability indices mu_j of method.md step 3 (Krylov rank scan) and R_p, Z_p
+// by either
+//  - (default) an orthonormal basis of the same Krylov spaces, Q^T A Q block Hessenberg, and
+//    the right kernel [X; R_p] of [sI - A, -B] by back substitution on its subdiagonal
+//    pivots (Z_p = C X + D R_p), or
+//  - the structure-theorem construction of method.md step 3 (Bingulac & VanLandingham):
+//    T = [b_1 .. A^(mu_1-1) b_1 | b_2 ...], A_c = T^-1 A T, selectors S_a, S_li, S_ld,
+//    R_prc = S_ld - S_li A_c S_a (eq. 26), and the numerator from Markov parameters
+//    Z_j = sum_{i=1}^{K-j} C A^(i-1) B R_(j+i) (+ D R_j), which replaces eqs. 27-28.
+// Both give the same W and det R_p; the first avoids T's geometric ill-conditioning.
 //
 // Then, for the square plant z = T y (T the postcompensator of eq. 32, identity when the
 // model is already square): relative degrees, the Wolovich-Falb interactor xi(s) with
@@ -227,7 +232,8 @@ std::vector<Eigen::MatrixXd> MarkovParameters(const Eigen::MatrixXd& A, const Ei
                                               const Eigen::MatrixXd& C, const Eigen::MatrixXd& D,
                                               int count);
 
-/// Right coprime MFD of (A, B, C, D) by the construction above (eqs. 24, 26). A n x n,
+/// Right coprime MFD of (A, B, C, D) (eq. 24) by options.construction (see MfdConstruction;
+/// eq. 26 for the structure theorem). A n x n,
 /// B n x m, C p x n, D p x m (D may be empty = zero). `summary` (optional) receives
 /// the termination (not_controllable, input_rank_deficient, rank_decision_near_tolerance).
 RightCoprimeMfd ComputeRightCoprimeMfd(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
