@@ -143,8 +143,9 @@ bool NearTolerance(const RankScan& scan, const MfdOptions& options) {
 // accuracy eps in sigma_max (all the checks need), at a fraction of a complex SVD's cost.
 double SpectralNorm(const Eigen::MatrixXcd& matrix) {
   if (matrix.size() == 0) return 0.0;
-  const Eigen::MatrixXcd gram =
-      matrix.cols() <= matrix.rows() ? Eigen::MatrixXcd(matrix.adjoint() * matrix) : Eigen::MatrixXcd(matrix * matrix.adjoint());
+  const Eigen::MatrixXcd gram = matrix.cols() <= matrix.rows()
+                                     ? Eigen::MatrixXcd(matrix.adjoint() * matrix)
+                                     : Eigen::MatrixXcd(matrix * matrix.adjoint());
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> eigen(gram, Eigen::EigenvaluesOnly);
   return std::sqrt(std::max(0.0, eigen.eigenvalues().maxCoeff()));
 }
@@ -258,7 +259,8 @@ void BuildByOrthogonalRecursion(const Balanced& bal, const Eigen::MatrixXd& D, R
   ob.Q = Eigen::MatrixXd::Zero(n, r);
   ob.min_relative_pivot = 1.0;
   for (int l = 0; l < r; ++l) {
-    Eigen::VectorXd w = level[l] == 0 ? Eigen::VectorXd(bal.B.col(chain[l])) : Eigen::VectorXd(bal.A * ob.Q.col(prev[l]));
+    Eigen::VectorXd w = level[l] == 0 ? Eigen::VectorXd(bal.B.col(chain[l]))
+                                      : Eigen::VectorXd(bal.A * ob.Q.col(prev[l]));
     const double w_norm = w.norm();
     for (int pass = 0; pass < 2; ++pass) {
       const Eigen::VectorXd c = ob.Q.leftCols(l).transpose() * w;
@@ -292,7 +294,8 @@ void BuildByOrthogonalRecursion(const Balanced& bal, const Eigen::MatrixXd& D, R
     const int tail = r - q - 1;
     const Extended pivot = H(l, q);
     for (int t = 0; t < K; ++t) {
-      Eigen::Matrix<Extended, 1, Eigen::Dynamic> value = -H.row(l).segment(q + 1, tail) * Xi[t].middleRows(q + 1, tail);
+      Eigen::Matrix<Extended, 1, Eigen::Dynamic> value =
+          -H.row(l).segment(q + 1, tail) * Xi[t].middleRows(q + 1, tail);
       if (t >= 1) value += Xi[t - 1].row(l);
       Xi[t].row(q) = value / pivot;
     }

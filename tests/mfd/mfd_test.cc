@@ -133,8 +133,10 @@ RandomSweep SweepRandomSystems(MfdConstruction construction) {
           EXPECT_TRUE(checks.coprime) << checks.coprimeness_margin;
           EXPECT_EQ(mfd.observable_rank, n);
           if (m == 1 && n >= 10) {
-            sweep.worst_single_input_residual = std::max(sweep.worst_single_input_residual, checks.reconstruction_residual);
-            sweep.worst_single_input_det = std::max(sweep.worst_single_input_det, checks.det_Rp_vs_charpoly_rel_err);
+            sweep.worst_single_input_residual =
+                std::max(sweep.worst_single_input_residual, checks.reconstruction_residual);
+            sweep.worst_single_input_det =
+                std::max(sweep.worst_single_input_det, checks.det_Rp_vs_charpoly_rel_err);
           } else {
             sweep.worst_residual = std::max(sweep.worst_residual, checks.reconstruction_residual);
             sweep.worst_det = std::max(sweep.worst_det, checks.det_Rp_vs_charpoly_rel_err);
