@@ -42,7 +42,10 @@ struct BezoutDesignOptions {
   bool precompensate = true;         ///< insert W_c when K_p of T W_p is singular
   mfd::MfdOptions mfd;
   BezoutSolveOptions solve;
-  double max_pole_error = 1e-6;      ///< verification thresholds (relative)
+  /// Verification thresholds (relative). The pole check compares cluster means of 2m-fold
+  /// roots, which scatter between 1e-7 and 2e-6 over equivalent MFDs of the hover plant
+  /// (docs/design.md); a wrong design misses by 1e-2 or more. The model match is the sharp check.
+  double max_pole_error = 1e-5;
   double max_model_match_error = 1e-6;
 };
 

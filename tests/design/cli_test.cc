@@ -62,8 +62,10 @@ TEST(DesignCli, BezoutHoverPlacesThePoles) {
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   const nlohmann::json report = ReadReport(out);
   EXPECT_LT(report["bezout_residual"].get<double>(), 1e-10);
-  EXPECT_LT(report["max_pole_error"].get<double>(), 1e-6);
-  EXPECT_LT(report["model_match_error"].get<double>(), 1e-6);
+  // Measured with the orthogonal MFD: pole clusters 1.05e-6 (noise of 10-fold clusters: 1.7e-7 ..
+  // 1.4e-6 under 1e-9 .. 1e-7 changes of the mass), model match 2.9e-11.
+  EXPECT_LT(report["max_pole_error"].get<double>(), 1e-5);
+  EXPECT_LT(report["model_match_error"].get<double>(), 1e-9);
   EXPECT_EQ(report["poles_requested"].size(), report["poles_achieved"].size());
   const GainFile gains = LoadGainFile(out + "/gains_bezout_hover.json");
   EXPECT_EQ(gains.kind, "bezout");
