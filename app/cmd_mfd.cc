@@ -93,6 +93,8 @@ void RegisterMfdCommand(CLI::App& app, int* exit_code) {
       const mfd::MfdAnalysis analysis = mfd::AnalyzeLinearModel(model, T, mfd_options);
       const mfd::MfdSummary& s = analysis.summary;
       const mfd::RightCoprimeMfd& rcf = analysis.mfd;
+      report["construction"] =
+          rcf.construction == mfd::MfdConstruction::kOrthogonal ? "orthogonal" : "structure_theorem";
       report["controllability_indices"] = rcf.controllability_indices;
       report["observability_index"] = rcf.observability_index;
       report["observability_indices"] = rcf.observability_indices;

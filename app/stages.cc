@@ -92,6 +92,9 @@ Eigen::MatrixXd PostcompensatorMatrix(const std::vector<PostcompensatorRow>& row
 mfd::MfdOptions ReadMfdOptions(const ConfigNode& node) {
   mfd::MfdOptions options;
   options.balance = node.Get<bool>("balance", options.balance);
+  const std::string construction = node.GetChoice("construction", {"orthogonal", "structure_theorem"}, "orthogonal");
+  options.construction =
+      construction == "orthogonal" ? mfd::MfdConstruction::kOrthogonal : mfd::MfdConstruction::kStructureTheorem;
   options.precompensator_pole_rad_s =
       node.GetInRange("precompensator_pole", options.precompensator_pole_rad_s, 1e-6, 1e6, "a pole in rad/s, > 0");
   options.minimum_phase_margin_rad_s =

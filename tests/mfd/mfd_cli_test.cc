@@ -91,5 +91,28 @@ TEST(MfdCliTest, HoverBlendedOutputsReportTheIssueKeys) {
   EXPECT_EQ(sum, static_cast<int>(report["linear_model"]["state_names"].size()));
 }
 
+// mfd.construction selects the structure-theorem MFD of method.md step 3 (the default is the
+// orthogonal one); the report names it, and an unknown name is bad input.
+TEST(MfdCliTest, ConstructionIsSelectableAndReported) {
+  const std::string dir = MakeTempDir("mfd_cli_construction");
+  std::string config = ReadText(SourcePath("examples/mfd_hover.yaml"));
+  const std::size_t at = config.find("\nmfd:\n");
+  ASSERT_NE(at, std::string::npos);
+  config.insert(at + 6, "  construction: structure_theorem\n");
+  WriteText(dir + "/config.yaml", config);
+  const CliResult result = RunCli({"mfd", "--config", dir + "/config.yaml", "--out", dir});
+  ASSERT_TRUE(result.exit_code == 0 || result.exit_code == 3) << result.out << result.err;
+  const nlohmann::json report = ReadReport(dir);
+  EXPECT_EQ(report["construction"], "structure_theorem");
+  // Measured 3.6e-10 (the Krylov basis), against 2.2e-12 for the orthogonal construction.
+  EXPECT_GT(report["det_Rp_vs_charpoly_rel_err"].get<double>(), 1e-11);
+  std::string bad = config;
+  bad.replace(bad.find("structure_theorem"), 17, "krylov");
+  WriteText(dir + "/bad.yaml", bad);
+  const CliResult refused = RunCli({"mfd", "--config", dir + "/bad.yaml", "--out", dir + "/bad"});
+  EXPECT_EQ(refused.exit_code, 2) << refused.out << refused.err;
+  EXPECT_NE((refused.out + refused.err).find("construction"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace heliadapt::testing
