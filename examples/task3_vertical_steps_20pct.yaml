@@ -76,7 +76,7 @@ controllers:
       lyapunov_q0: balanced
     # The design model has no servos; a lead per input makes the plant's servos look like
     # 400^2 / (s + 400)^2 (sim/servo_compensation.h). Without it both controllers diverge
-    # within 0.5 s; at 300 rad/s the adaptive one diverges at 23 s (docs/scenarios.md).
+    # at 0.97 s; with the lead at 250 rad/s at 26 s; 300 rad/s and above run (docs/scenarios.md).
     servo_compensation: &servo_lead {pole: 400}
   fixed_pp:
     design: *bezout_task3

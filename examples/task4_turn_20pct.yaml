@@ -91,8 +91,8 @@ controllers:
       normalization: 1.0
       lyapunov_q0: balanced
     # The design model has no servos; a lead per input makes the plant's servos look like
-    # 400^2 / (s + 400)^2 (sim/servo_compensation.h). Without it both controllers diverge
-    # within 0.5 s; at 300 rad/s the adaptive one diverges at 23 s (docs/scenarios.md).
+    # 400^2 / (s + 400)^2 (sim/servo_compensation.h), as in task 3. This design also runs
+    # without it (position errors within 2 %); kept so both tasks fly the same structure.
     servo_compensation: &servo_lead {pole: 400}
   fixed_pp:
     design: *bezout_task4

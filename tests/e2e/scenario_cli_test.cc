@@ -120,7 +120,8 @@ TEST(ScenarioCli, PipelineWritesEveryStage) {
   EXPECT_EQ(Report(out + "/design.json")["controllers"].size(), 3u);
   // The paper's method on the nonlinear helicopter with 20 % more mass: the adaptive pole
   // placement removes most of the fixed design's vertical-speed bias and keeps it removed
-  // after adaptation stops (measured 0.050 vs 1.13 m/s).
+  // after adaptation stops (measured 0.129 vs 0.973 m/s; 0.050 vs 1.13 with the structure-theorem
+  // MFD, docs/scenarios.md).
   const auto compare = Report(out + "/compare.json");
   const auto bias = [&](const char* name) {
     return compare["controllers"][name]["phases"][1]["metrics"]["w"]["steady_state_error"].get<double>();
@@ -153,8 +154,8 @@ TEST(ScenarioCli, Task3AdaptiveRemovesTheVerticalSpeedBias) {
   const auto after = [&](const char* name, const char* metric) {
     return report["controllers"][name]["phases"][1]["metrics"]["w"][metric].get<double>();
   };
-  // Measured on the plant with servos (lead at 400 rad/s): steady-state 0.046 vs 0.877 m/s, rms
-  // 0.300 vs 0.929 m/s after the stop at 80 s.
+  // Measured on the plant with servos (lead at 400 rad/s): steady-state 0.043 vs 0.731 m/s, rms
+  // 0.302 vs 0.788 m/s after the stop at 80 s.
   EXPECT_LT(after("adaptive", "steady_state_error"), 0.2 * after("fixed_pp", "steady_state_error"));
   EXPECT_LT(after("adaptive", "rms_error"), 0.6 * after("fixed_pp", "rms_error"));
   for (const char* name : {"adaptive", "fixed_pp"}) {
@@ -166,7 +167,7 @@ TEST(ScenarioCli, Task3AdaptiveRemovesTheVerticalSpeedBias) {
 }
 
 // The same run without the servo lead: the designs (made without the servos) diverge on the
-// full model, which is why the example has the lead. Measured: both at 0.43 s.
+// full model, which is why the example has the lead. Measured: both at 0.97 s.
 TEST(ScenarioCli, Task3WithoutTheServoLeadDiverges) {
   const std::string out = MakeTempDir("e2e_task3_bare");
   std::string config = ReadText(SourcePath("examples/task3_vertical_steps_20pct.yaml"));
@@ -203,8 +204,8 @@ TEST(ScenarioCli, Task4MeasuresThePositionErrorPerCycle) {
     ASSERT_EQ(c["position_error_self"].size(), 4u) << name;
   }
   // The fixed controller's nominal path is the position reference: against itself the two
-  // measures agree. Measured: 2.26 ft at the end of cycle 1 both ways; the adaptive controller
-  // 7.49 ft from the fixed one's nominal path, 1.31 ft from its own.
+  // measures agree. Measured: 2.09 ft at the end of cycle 1 both ways; the adaptive controller
+  // 7.50 ft from the fixed one's nominal path, 1.28 ft from its own.
   const auto& fixed = report["controllers"]["fixed_pp"];
   EXPECT_NEAR(fixed["position_error_self"][0]["at_end_ft"].get<double>(),
               fixed["position_error"][0]["at_end_ft"].get<double>(), 1e-9);
