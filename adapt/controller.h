@@ -8,6 +8,7 @@
 // outputs, and returns the absolute plant input U. Deviation variables (y_p = Y - C X0,
 // u_p = U - U0, paper eqs. 7, 13) are the controller's own business.
 
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -54,6 +55,31 @@ class Controller {
   virtual Eigen::VectorXd TrackedOutputs() const { return {}; }
   /// Current parameters, for "what was learned" reports.
   virtual nlohmann::json ParametersJson() const { return nlohmann::json::object(); }
+};
+
+/// A controller that wraps another and, unless it overrides them, answers for it: the base of
+/// the adapters that sit between a designed controller and the plant (sim/measurement.h,
+/// sim/servo_compensation.h). Update() and Reset() are the wrapper's own.
+class ControllerDecorator : public Controller {
+ public:
+  std::string name() const override { return inner_->name(); }
+  const SignalLayout& commanded_outputs() const override { return inner_->commanded_outputs(); }
+  int num_parameters() const override { return inner_->num_parameters(); }
+  int num_filter_states() const override { return inner_->num_filter_states(); }
+  void SetAdaptation(bool enabled) override { inner_->SetAdaptation(enabled); }
+  void SetAdaptationWeight(double weight) override { inner_->SetAdaptationWeight(weight); }
+  bool adaptive() const override { return inner_->adaptive(); }
+  Eigen::VectorXd ReferenceOutputs() const override { return inner_->ReferenceOutputs(); }
+  Eigen::VectorXd TrimEstimate() const override { return inner_->TrimEstimate(); }
+  double ParameterNorm() const override { return inner_->ParameterNorm(); }
+  Eigen::VectorXd TrackedOutputs() const override { return inner_->TrackedOutputs(); }
+  nlohmann::json ParametersJson() const override { return inner_->ParametersJson(); }
+
+  Controller& inner() { return *inner_; }
+
+ protected:
+  explicit ControllerDecorator(std::unique_ptr<Controller> inner) : inner_(std::move(inner)) {}
+  std::unique_ptr<Controller> inner_;
 };
 
 }  // namespace heliadapt::adapt

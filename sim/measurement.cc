@@ -23,7 +23,7 @@ double UnwrapAngle(double psi, double previous) {
 
 DesignCoordinatesController::DesignCoordinatesController(std::unique_ptr<adapt::Controller> inner,
                                                          DesignMeasurementSpec spec)
-    : inner_(std::move(inner)), spec_(std::move(spec)) {
+    : ControllerDecorator(std::move(inner)), spec_(std::move(spec)) {
   const int n = static_cast<int>(spec_.design_states.size());
   HELIADAPT_CHECK(spec_.xi0.size() == n, "xi0 needs one entry per design state");
   HELIADAPT_CHECK(spec_.C_d.cols() == n, "C_d must have one column per design state");

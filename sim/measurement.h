@@ -38,34 +38,21 @@ struct DesignMeasurementSpec {
 /// Wraps `inner` (which expects y_design, C_d.rows() entries, as its "plant outputs").
 /// Throws InputError (key "controllers.<name>") when the inner controller would need a design
 /// state that the plant does not measure.
-class DesignCoordinatesController : public adapt::Controller {
+class DesignCoordinatesController : public adapt::ControllerDecorator {
  public:
   DesignCoordinatesController(std::unique_ptr<adapt::Controller> inner, DesignMeasurementSpec spec);
 
-  std::string name() const override { return inner_->name(); }
-  const SignalLayout& commanded_outputs() const override { return inner_->commanded_outputs(); }
-  int num_parameters() const override { return inner_->num_parameters(); }
-  int num_filter_states() const override { return inner_->num_filter_states(); }
   void Reset() override;
   void Update(double t_s, double dt_s, const Eigen::VectorXd& y, const Eigen::VectorXd& command,
               Eigen::VectorXd* u) override;
-  void SetAdaptation(bool enabled) override { inner_->SetAdaptation(enabled); }
-  void SetAdaptationWeight(double weight) override { inner_->SetAdaptationWeight(weight); }
-  bool adaptive() const override { return inner_->adaptive(); }
-  Eigen::VectorXd ReferenceOutputs() const override { return inner_->ReferenceOutputs(); }
-  Eigen::VectorXd TrimEstimate() const override { return inner_->TrimEstimate(); }
-  double ParameterNorm() const override { return inner_->ParameterNorm(); }
-  nlohmann::json ParametersJson() const override { return inner_->ParametersJson(); }
   Eigen::VectorXd TrackedOutputs() const override { return z_; }
 
-  adapt::Controller& inner() { return *inner_; }
   /// Design states the plant does not measure (held at their trim values).
   const std::vector<std::string>& unmeasured_states() const { return unmeasured_; }
 
  private:
   void Rebuild(const Eigen::VectorXd& y);
 
-  std::unique_ptr<adapt::Controller> inner_;
   DesignMeasurementSpec spec_;
   static constexpr int kPhi = -1, kTheta = -2, kPsi = -3, kUnmeasured = -10;
   std::vector<int> source_;  ///< plant output index per design state, or kPhi..kPsi, kUnmeasured

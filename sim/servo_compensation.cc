@@ -42,7 +42,7 @@ Biquad ServoLeadBiquad(const ServoCompensationOptions& o, double dt_s) {
 
 ServoCompensatedController::ServoCompensatedController(std::unique_ptr<adapt::Controller> inner,
                                                        ServoCompensationOptions options, int num_inputs)
-    : inner_(std::move(inner)),
+    : ControllerDecorator(std::move(inner)),
       options_(options),
       demand_(Eigen::VectorXd::Zero(num_inputs)),
       s1_(Eigen::VectorXd::Zero(num_inputs)),

@@ -47,35 +47,23 @@ struct Biquad {
 Biquad ServoLeadBiquad(const ServoCompensationOptions& options, double dt_s);
 
 /// Wraps `inner`; every plant input channel goes through C(s).
-class ServoCompensatedController : public adapt::Controller {
+class ServoCompensatedController : public adapt::ControllerDecorator {
  public:
   /// `num_inputs` plant input channels, each with a servo. Aborts (HELIADAPT_CHECK) when
   /// options.Validate() fails: the caller checks the user input.
   ServoCompensatedController(std::unique_ptr<adapt::Controller> inner, ServoCompensationOptions options,
                              int num_inputs);
 
-  std::string name() const override { return inner_->name(); }
-  const SignalLayout& commanded_outputs() const override { return inner_->commanded_outputs(); }
-  int num_parameters() const override { return inner_->num_parameters(); }
   /// The inner controller's filter states plus two per input channel.
   int num_filter_states() const override;
   void Reset() override;
   void Update(double t_s, double dt_s, const Eigen::VectorXd& y, const Eigen::VectorXd& command,
               Eigen::VectorXd* u) override;
-  void SetAdaptation(bool enabled) override { inner_->SetAdaptation(enabled); }
-  void SetAdaptationWeight(double weight) override { inner_->SetAdaptationWeight(weight); }
-  bool adaptive() const override { return inner_->adaptive(); }
-  Eigen::VectorXd ReferenceOutputs() const override { return inner_->ReferenceOutputs(); }
-  Eigen::VectorXd TrimEstimate() const override { return inner_->TrimEstimate(); }
-  double ParameterNorm() const override { return inner_->ParameterNorm(); }
-  Eigen::VectorXd TrackedOutputs() const override { return inner_->TrackedOutputs(); }
   nlohmann::json ParametersJson() const override;
 
-  adapt::Controller& inner() { return *inner_; }
   const ServoCompensationOptions& options() const { return options_; }
 
  private:
-  std::unique_ptr<adapt::Controller> inner_;
   ServoCompensationOptions options_;
   Biquad biquad_;
   double biquad_dt_s_ = -1.0;
