@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench/hover_point.h"
 #include "core/data_path.h"
 #include "heli_model/model_factory.h"
 #include "linearize/linearize.h"
@@ -31,26 +32,8 @@ heliadapt::linearize::LinearModel RandomModel(int n, int m, int p, unsigned seed
   return model;
 }
 
-struct Hover {
-  std::unique_ptr<heliadapt::model::Plant> plant;
-  Eigen::VectorXd x0, u0;
-};
-
-const Hover& HoverPoint() {
-  static const Hover hover = [] {
-    const auto file = heliadapt::ResolveModelFile("xcell60");
-    if (file.empty()) throw std::runtime_error("xcell60 parameter file not found");
-    Hover h;
-    h.plant = heliadapt::model::MakePlant(file);
-    const auto trim = heliadapt::trim::SolveTrim(*h.plant, heliadapt::trim::MakeHoverManeuver(*h.plant),
-                                                 heliadapt::trim::TrimOptions());
-    if (!trim.ok) throw std::runtime_error("hover trim failed: " + trim.message);
-    h.x0 = trim.x0;
-    h.u0 = trim.u0;
-    return h;
-  }();
-  return hover;
-}
+using heliadapt::bench::Hover;
+using heliadapt::bench::HoverPoint;
 
 // The blended outputs of examples/mfd_hover.yaml: p + phi + 0.1 v, q + theta - 0.1 u,
 // r + psi, w, Omega.
