@@ -1,8 +1,10 @@
 #include "linearize/realization.h"
 
 #include <algorithm>
+#include <complex>
 #include <cstddef>
 #include <limits>
+#include <string>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -17,6 +19,11 @@ void tb01pd_(const char* job, const char* equil, const int* n, const int* m, con
              int* iwork, double* dwork, const int* ldwork, int* info, std::size_t job_len, std::size_t equil_len);
 void tb01id_(const char* job, const int* n, const int* m, const int* p, double* maxred, double* a, const int* lda,
              double* b, const int* ldb, double* c, const int* ldc, double* scale, int* info, std::size_t job_len);
+// LAPACK (linked with SLICOT): singular values of a complex matrix.
+void zgesvd_(const char* jobu, const char* jobvt, const int* m, const int* n, std::complex<double>* a, const int* lda,
+             double* s, std::complex<double>* u, const int* ldu, std::complex<double>* vt, const int* ldvt,
+             std::complex<double>* work, const int* lwork, double* rwork, int* info, std::size_t jobu_len,
+             std::size_t jobvt_len);
 }
 
 namespace heliadapt::linearize {
@@ -92,6 +99,35 @@ nlohmann::json ComplexListToJson(const std::vector<std::complex<double>>& values
   return list;
 }
 
+namespace {
+
+// The smallest of min(rows, cols) singular values, by LAPACK's zgesvd (values only). Eigen's
+// complex JacobiSVD did the same job at 80 % of Linearize()'s time on the hover model (28 PBH
+// matrices of 14 x 19); the bidiagonal QR of LAPACK is accurate to eps times the largest
+// singular value, which is the scale the margins are measured against.
+double SmallestSingularValue(const Eigen::MatrixXcd& matrix) {
+  Eigen::MatrixXcd a = matrix;  // zgesvd overwrites its argument
+  const int m = static_cast<int>(a.rows()), n = static_cast<int>(a.cols());
+  const int k = std::min(m, n);
+  if (k == 0) return 0.0;
+  Eigen::VectorXd s(k), rwork(5 * k);
+  std::complex<double> dummy(0.0, 0.0);
+  const int one = 1, lda = std::max(1, m);
+  int info = 0, lwork = -1;
+  std::complex<double> query;
+  zgesvd_("N", "N", &m, &n, a.data(), &lda, s.data(), &dummy, &one, &dummy, &one, &query, &lwork, rwork.data(), &info,
+          1, 1);
+  lwork = std::max(1, static_cast<int>(query.real()));
+  Eigen::VectorXcd work(lwork);
+  zgesvd_("N", "N", &m, &n, a.data(), &lda, s.data(), &dummy, &one, &dummy, &one, work.data(), &lwork, rwork.data(),
+          &info, 1, 1);
+  HELIADAPT_CHECK(info >= 0, "ZGESVD rejected argument " + std::to_string(-info));
+  if (info > 0) return Eigen::JacobiSVD<Eigen::MatrixXcd>(matrix).singularValues()[k - 1];  // no convergence
+  return s[k - 1];
+}
+
+}  // namespace
+
 ModeMargins ComputeModeMargins(const Eigen::MatrixXd& A_in, const Eigen::MatrixXd& B_in, const Eigen::MatrixXd& C_in) {
   Eigen::MatrixXd A = A_in, B = B_in, C = C_in;
   BalanceTriplet(A, B, C);
@@ -115,8 +151,8 @@ ModeMargins ComputeModeMargins(const Eigen::MatrixXd& A_in, const Eigen::MatrixX
     Eigen::MatrixXcd po(n + C.rows(), n);
     po << shifted, C.cast<std::complex<double>>();
     // sigma_min of a wide matrix: the n-th singular value.
-    const double sc = Eigen::JacobiSVD<Eigen::MatrixXcd>(pc).singularValues()[n - 1];
-    const double so = Eigen::JacobiSVD<Eigen::MatrixXcd>(po).singularValues()[n - 1];
+    const double sc = SmallestSingularValue(pc);
+    const double so = SmallestSingularValue(po);
     margins.controllability.push_back(sc / norm_ab);
     margins.observability.push_back(so / norm_ac);
     if (sc / norm_ab < margins.min_controllability) {
