@@ -9,6 +9,7 @@
 #include "core/version.h"
 #include "design/gain_file.h"
 #include "design/mat_export.h"
+#include "sim/markdown.h"
 #include "sim/measurement.h"
 
 namespace heliadapt::app {
@@ -289,8 +290,8 @@ BuiltController BuildController(const ControllerSpec& spec, const ControllerCont
   if (spec.servo_compensation) {
     built.controller = std::make_unique<sim::ServoCompensatedController>(
         std::move(built.controller), *spec.servo_compensation, plant.num_inputs());
-    built.summary += "\nservo compensation: the servos look like " + std::to_string(spec.servo_compensation->pole_rad_s) +
-                     "^2 / (s + " + std::to_string(spec.servo_compensation->pole_rad_s) + ")^2";
+    const std::string pole = sim::FormatSignificant(spec.servo_compensation->pole_rad_s, 4);
+    built.summary += "\nservo compensation: the servos look like " + pole + "^2 / (s + " + pole + ")^2";
   }
   built.ok = true;
   return built;

@@ -11,7 +11,7 @@
 //     adaptive:            {design: {kind: bezout, bezout: {...}}, adaptation: {gain: 1, ...}}
 //     fixed_pp:            {design: {kind: bezout, bezout: {...}}}
 //     cascade | mit_mrac | spr_mrac | modified_mrac: {...}   (quadrotor altitude, docs/mrac.md)
-//   Any designed controller may add  servo_compensation: {pole: 190}  (rad/s; see below).
+//   Any designed controller may add  servo_compensation: {pole: 400}  (rad/s; see below).
 // The key is the controller's name in the reports; it fixes the controller class (table in
 // docs/cli.md). `design:` has the keys of `heliadapt design`'s section (docs/design.md); the
 // postcompensator comes from the configuration's `mfd:` section.

@@ -1,10 +1,10 @@
 #include "app/scenario.h"
 
 #include <algorithm>
-#include <map>
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <sstream>
 
