@@ -180,6 +180,21 @@ PolePlacementGains PolePlacementGainsFromGainPoint(const design::GainFile& file,
   return gains;
 }
 
+// The part the full-state and DI loaders share: every design state measured by name, the plant
+// input channels and trims, the operating point, then the gains' own Validate().
+namespace {
+template <typename Gains>
+void FinishFullStateGains(const design::GainPoint& point, const std::string& file_label,
+                          const SignalLayout& plant_inputs, const Eigen::VectorXd& plant_u0, Eigen::Index num_states,
+                          Gains* gains) {
+  gains->state_output_indices = Identity(num_states);
+  gains->input_indices = PlantInputIndices(point, file_label, plant_inputs);
+  gains->x0 = point.x0;
+  gains->u0 = plant_u0;
+  if (const std::string problem = gains->Validate(); !problem.empty()) throw InputError(file_label, 0, "matrices", problem);
+}
+}  // namespace
+
 std::string FullStateGains::Validate() const {
   const int m = num_channels(), n = num_states();
   if (m < 1 || n < 1) return "K: must be m x n, non-empty";
@@ -227,11 +242,7 @@ FullStateGains FullStateGainsFromGainPoint(const design::GainPoint& point, const
   gains.B_m = PointMatrix(point, file_label, "B_m");
   gains.N_r = PointMatrix(point, file_label, "N_r");
   gains.C_t = PointMatrix(point, file_label, "C_t");
-  gains.state_output_indices = Identity(gains.K.cols());
-  gains.input_indices = PlantInputIndices(point, file_label, plant_inputs);
-  gains.x0 = point.x0;
-  gains.u0 = plant_u0;
-  if (const std::string problem = gains.Validate(); !problem.empty()) throw InputError(file_label, 0, "matrices", problem);
+  FinishFullStateGains(point, file_label, plant_inputs, plant_u0, gains.K.cols(), &gains);
   return gains;
 }
 
@@ -258,11 +269,7 @@ DynamicInversionGains DynamicInversionGainsFromGainPoint(const design::GainPoint
   gains.K_i = PointMatrix(point, file_label, "K_i");
   gains.K_r = PointMatrix(point, file_label, "K_r");
   gains.C_t = PointMatrix(point, file_label, "C_t");
-  gains.state_output_indices = Identity(gains.K_x.cols());
-  gains.input_indices = PlantInputIndices(point, file_label, plant_inputs);
-  gains.x0 = point.x0;
-  gains.u0 = plant_u0;
-  if (const std::string problem = gains.Validate(); !problem.empty()) throw InputError(file_label, 0, "matrices", problem);
+  FinishFullStateGains(point, file_label, plant_inputs, plant_u0, gains.K_x.cols(), &gains);
   return gains;
 }
 
