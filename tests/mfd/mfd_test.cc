@@ -148,14 +148,18 @@ RandomSweep SweepRandomSystems(MfdConstruction construction) {
   return sweep;
 }
 
+void PrintSweep(const char* construction, const RandomSweep& sweep) {
+  std::printf("%s, %d random systems n <= 20, m <= 5: worst residual %.3g (m = 1, n >= 10: %.3g), worst det rel err "
+              "%.3g (m = 1, n >= 10: %.3g)\n",
+              construction, sweep.systems, sweep.worst_residual, sweep.worst_single_input_residual, sweep.worst_det,
+              sweep.worst_single_input_det);
+}
+
 TEST(MfdTest, RandomSystemsReconstructToRoundOff) {
   // The default (orthogonal) construction meets issue 5's targets (1e-12, 1e-10) everywhere,
   // single input included (measured worst over 261 systems: residual 1.0e-13, det 7.3e-13).
   const RandomSweep sweep = SweepRandomSystems(MfdConstruction::kOrthogonal);
-  std::printf("orthogonal, %d random systems n <= 20, m <= 5: worst residual %.3g (m = 1, n >= 10: %.3g), worst det "
-              "rel err %.3g (m = 1, n >= 10: %.3g)\n",
-              sweep.systems, sweep.worst_residual, sweep.worst_single_input_residual, sweep.worst_det,
-              sweep.worst_single_input_det);
+  PrintSweep("orthogonal", sweep);
   EXPECT_LE(std::max(sweep.worst_residual, sweep.worst_single_input_residual), 5e-13);
   EXPECT_LE(std::max(sweep.worst_det, sweep.worst_single_input_det), 5e-12);
 }
@@ -166,10 +170,7 @@ TEST(MfdTest, StructureTheoremConstructionIsKeptAsAnOption) {
   // looser bound there (measured up to 3.9e-9 at n = 20); elsewhere its residual meets the
   // target (3.5e-13) but its det R_p does not always (9.2e-10).
   const RandomSweep sweep = SweepRandomSystems(MfdConstruction::kStructureTheorem);
-  std::printf("structure theorem, %d random systems: worst residual %.3g (m = 1, n >= 10: %.3g), worst det rel err "
-              "%.3g (m = 1, n >= 10: %.3g)\n",
-              sweep.systems, sweep.worst_residual, sweep.worst_single_input_residual, sweep.worst_det,
-              sweep.worst_single_input_det);
+  PrintSweep("structure theorem", sweep);
   EXPECT_LE(sweep.worst_residual, 2e-12);
   EXPECT_LE(sweep.worst_det, 5e-9);
   EXPECT_LE(sweep.worst_single_input_residual, 2e-8);
