@@ -156,6 +156,13 @@ void DesignDiPoint(const linearize::LinearModel& model, const DynamicInversionOp
   out->report["dynamic_inversion"] = {{"relative_degrees", di.relative_degrees},
                                       {"decoupling_condition", di.summary.decoupling_condition},
                                       {"termination", di.summary.termination}};
+  for (std::size_t i = 0; i < options.inner_outputs.size(); ++i) {
+    if (options.inner_outputs[i].empty()) continue;
+    const auto k = static_cast<Eigen::Index>(i);
+    out->report["dynamic_inversion"]["outer_loops"][options.tracked_outputs[i]] = {
+        {"through", options.inner_outputs[i]}, {"kp", di.outer_kp[k]}, {"ki_per_s", di.outer_ki[k]},
+        {"a_per_s", di.outer_a[k]}, {"b", di.outer_b[k]}};
+  }
   out->report["poles_requested"] = PolesToJson(di.poles_requested);
   out->report["poles_achieved"] = PolesToJson(di.poles_achieved.head(di.poles_requested.size()));
   out->report["max_pole_error"] = di.summary.max_pole_error;
@@ -357,6 +364,22 @@ DesignOptions ReadDesignOptions(const ConfigNode& node, const linearize::LinearM
         if (it == o.tracked_outputs.end()) throw degrees->Error(key, "not a tracked output");
         o.relative_degrees[static_cast<std::size_t>(it - o.tracked_outputs.begin())] =
             static_cast<int>(degrees->GetInRange(key, 1, 20, "a relative degree 1..20"));
+      }
+    }
+    if (const auto loops = di.OptionalChild("outer_loops")) {
+      o.inner_outputs.assign(o.tracked_outputs.size(), "");
+      o.outer_poles.assign(o.tracked_outputs.size(), Eigen::VectorXcd());
+      for (const auto& key : loops->Keys()) {
+        const auto it = std::find(o.tracked_outputs.begin(), o.tracked_outputs.end(), key);
+        if (it == o.tracked_outputs.end()) throw loops->Error(key, "not a tracked output");
+        const auto index = static_cast<std::size_t>(it - o.tracked_outputs.begin());
+        const ConfigNode loop = loops->Child(key);
+        o.inner_outputs[index] = loop.Get<std::string>("through");
+        if (model.outputs.Find(o.inner_outputs[index]) < 0)
+          throw loop.Error("through", "no output named '" + o.inner_outputs[index] + "'");
+        if (o.inner_outputs[index] == key) throw loop.Error("through", "an output other than " + key);
+        o.outer_poles[index] = ReadPoleList(loop.Child("poles"));
+        if (o.outer_poles[index].size() != 2) throw loop.Error("poles", "two poles (1/s) of the outer PI loop");
       }
     }
     const std::string problem = o.Validate();

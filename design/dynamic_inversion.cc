@@ -19,6 +19,18 @@ std::string DynamicInversionOptions::Validate() const {
   for (const auto& list : poles)
     for (Eigen::Index k = 0; k < list.size(); ++k)
       if (!(list[k].real() < 0.0)) return "dynamic_inversion.poles: every pole must have a negative real part";
+  if (!inner_outputs.empty() &&
+      (inner_outputs.size() != tracked_outputs.size() || outer_poles.size() != tracked_outputs.size()))
+    return "dynamic_inversion.outer_loops: one inner output and outer pole list per tracked output";
+  for (std::size_t i = 0; i < inner_outputs.size(); ++i) {
+    if (inner_outputs[i].empty()) continue;
+    if (outer_poles[i].size() != 2) return "dynamic_inversion.outer_loops." + tracked_outputs[i] + ".poles: two poles";
+    for (Eigen::Index k = 0; k < 2; ++k)
+      if (!(outer_poles[i][k].real() < 0.0))
+        return "dynamic_inversion.outer_loops." + tracked_outputs[i] + ".poles: negative real parts";
+    if (std::abs(outer_poles[i].sum().imag()) > 1e-12 * std::abs(outer_poles[i].sum()))
+      return "dynamic_inversion.outer_loops." + tracked_outputs[i] + ".poles: a real pair or a conjugate pair";
+  }
   return "";
 }
 
@@ -45,7 +57,19 @@ DynamicInversionDesign DesignDynamicInversion(const linearize::LinearModel& mode
     return design;
   };
   if (p > m) return fail("too_many_outputs", "more tracked outputs than inputs");
-  OutputStructure structure = AnalyseOutputs(model.A, model.B, design.C_t);
+  // Rows that are inverted: the tracked output, or its inner output when it has an outer loop.
+  auto has_outer = [&options](int i) {
+    return !options.inner_outputs.empty() && !options.inner_outputs[static_cast<std::size_t>(i)].empty();
+  };
+  Eigen::MatrixXd C_inv = design.C_t;
+  design.outer_kp = design.outer_ki = design.outer_a = design.outer_b = Eigen::VectorXd::Zero(p);
+  for (int i = 0; i < p; ++i) {
+    if (!has_outer(i)) continue;
+    const int index = model.outputs.IndexOf(options.inner_outputs[static_cast<std::size_t>(i)]);
+    if (index < 0) return fail("unknown_inner_output", "no output " + options.inner_outputs[static_cast<std::size_t>(i)]);
+    C_inv.row(i) = model.C.row(index);
+  }
+  OutputStructure structure = AnalyseOutputs(model.A, model.B, C_inv);
   bool overridden = false;
   for (int i = 0; i < p && i < static_cast<int>(options.relative_degrees.size()); ++i) {
     const int rho = options.relative_degrees[i];
@@ -55,7 +79,7 @@ DynamicInversionDesign DesignDynamicInversion(const linearize::LinearModel& mode
                                                    std::to_string(structure.relative_degrees[i]) + "; cannot invert at " +
                                                    std::to_string(rho));
     }
-    Eigen::RowVectorXd row = design.C_t.row(i);
+    Eigen::RowVectorXd row = C_inv.row(i);
     for (int k = 1; k < rho; ++k) row = row * model.A;
     structure.relative_degrees[i] = rho;
     structure.L.row(i) = row * model.B;
@@ -74,8 +98,27 @@ DynamicInversionDesign DesignDynamicInversion(const linearize::LinearModel& mode
   Eigen::MatrixXd Phi = structure.M;  // rows: C_i A^rho_i + c_i1 C_i + sum c_i(k+1) C_i A^k
   Eigen::MatrixXd Ci = Eigen::MatrixXd::Zero(p, p), Cr = Eigen::MatrixXd::Zero(p, p);
   std::vector<std::complex<double>> requested;
+  Eigen::VectorXd inner_c0 = Eigen::VectorXd::Zero(p);
   for (int i = 0; i < p; ++i) {
     const int rho = structure.relative_degrees[i];
+    if (has_outer(i)) {
+      // nu_i = c_0 (k_p (r_i - C_y x) + k_i eta_i - C_z x) - sum_{k=1}^{rho-1} c_k C_z A^k x
+      if (options.poles[i].size() != rho) {
+        return fail("wrong_pole_count", "inner output " + options.inner_outputs[static_cast<std::size_t>(i)] +
+                                            " of " + options.tracked_outputs[i] + " has relative degree " +
+                                            std::to_string(rho) + ": give " + std::to_string(rho) + " poles");
+      }
+      const Eigen::VectorXd c = PolynomialFromRoots(options.poles[i]);
+      for (Eigen::Index k = 0; k < options.poles[i].size(); ++k) requested.push_back(options.poles[i][k]);
+      for (Eigen::Index k = 0; k < 2; ++k) requested.push_back(options.outer_poles[static_cast<std::size_t>(i)][k]);
+      inner_c0[i] = c[0];  // the PI terms are added below, once k_p and k_i are known
+      Eigen::RowVectorXd row = C_inv.row(i);
+      for (int k = 0; k < rho; ++k) {
+        Phi.row(i) += c[k] * row;
+        row = row * model.A;
+      }
+      continue;
+    }
     if (options.poles[i].size() != rho + 1) {
       return fail("wrong_pole_count", "output " + options.tracked_outputs[i] + " has relative degree " +
                                           std::to_string(rho) + ": give " + std::to_string(rho + 1) + " poles");
@@ -90,17 +133,60 @@ DynamicInversionDesign DesignDynamicInversion(const linearize::LinearModel& mode
       row = row * model.A;
     }
   }
-  design.K_x = -L_inv * Phi;
-  design.K_i = L_inv * Ci;
-  design.K_r = L_inv * Cr;
-  design.A_cl = Eigen::MatrixXd::Zero(n + p, n + p);
-  design.A_cl.topLeftCorner(n, n) = model.A + model.B * design.K_x;
-  design.A_cl.topRightCorner(n, p) = model.B * design.K_i;
-  design.A_cl.bottomLeftCorner(p, n) = -design.C_t;
-  design.B_cl = Eigen::MatrixXd::Zero(n + p, p);
-  design.B_cl.topRows(n) = model.B * design.K_r;
-  design.B_cl.bottomRows(p).setIdentity();
-  if (p == m && structure.ok && !overridden) {
+  auto assemble = [&]() {
+    design.K_x = -L_inv * Phi;
+    design.K_i = L_inv * Ci;
+    design.K_r = L_inv * Cr;
+    design.A_cl = Eigen::MatrixXd::Zero(n + p, n + p);
+    design.A_cl.topLeftCorner(n, n) = model.A + model.B * design.K_x;
+    design.A_cl.topRightCorner(n, p) = model.B * design.K_i;
+    design.A_cl.bottomLeftCorner(p, n) = -design.C_t;
+    design.B_cl = Eigen::MatrixXd::Zero(n + p, p);
+    design.B_cl.topRows(n) = model.B * design.K_r;
+    design.B_cl.bottomRows(p).setIdentity();
+  };
+  assemble();
+  // Outer loops: a and b of y_dot = a y + b r_z from the inner closed loop (outer loops open)
+  // by singular perturbation: every state but y (and eta_i) is taken as fast and quasi-steady.
+  // Coordinates: state s (the largest entry of C_y) is replaced by y = C_y x.
+  for (int i = 0; i < p; ++i) {
+    if (!has_outer(i)) continue;
+    const Eigen::RowVectorXd Cy = design.C_t.row(i);
+    Eigen::Index s = 0;
+    Cy.cwiseAbs().maxCoeff(&s);
+    Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n + p, n + p);
+    T.row(s).head(n) = Cy;
+    const Eigen::MatrixXd Ap = T * design.A_cl * T.inverse();
+    Eigen::VectorXd bp = Eigen::VectorXd::Zero(n + p);
+    bp.head(n) = model.B * L_inv.col(i) * inner_c0[i];
+    bp = T * bp;
+    std::vector<Eigen::Index> fast;
+    for (Eigen::Index k = 0; k < n + p; ++k)
+      if (k != s && k != n + i) fast.push_back(k);
+    const Eigen::MatrixXd Aff = Ap(fast, fast);
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(Aff);
+    if (!lu.isInvertible())
+      return fail("outer_loop_not_separable", "the inner closed loop of " + options.tracked_outputs[i] +
+                                                  " has a pole at 0 apart from " + options.tracked_outputs[i]);
+    const Eigen::RowVectorXd Asf = Ap(s, fast);
+    const double a = Ap(s, s) - (Asf * lu.solve(Ap(fast, s)))(0);
+    const double b = bp[s] - (Asf * lu.solve(bp(fast)))(0);
+    const Eigen::VectorXcd& outer = options.outer_poles[static_cast<std::size_t>(i)];
+    if (!(std::abs(b) > 1e-9 * std::max(1.0, std::abs(a))))
+      return fail("inner_output_does_not_drive_outer",
+                  options.inner_outputs[static_cast<std::size_t>(i)] + " does not move " + options.tracked_outputs[i] +
+                      " at steady state (b = " + std::to_string(b) + ")");
+    design.outer_a[i] = a;
+    design.outer_b[i] = b;
+    design.outer_kp[i] = (a - outer.sum().real()) / b;
+    design.outer_ki[i] = outer.prod().real() / b;
+    // nu_i gains c_0 (k_p (r_i - C_y x) + k_i eta_i)
+    Ci(i, i) = inner_c0[i] * design.outer_ki[i];
+    Cr(i, i) = inner_c0[i] * design.outer_kp[i];
+    Phi.row(i) += inner_c0[i] * design.outer_kp[i] * Cy;
+  }
+  if (!options.inner_outputs.empty()) assemble();
+  if (p == m && structure.ok && !overridden && options.inner_outputs.empty()) {
     const Eigen::VectorXcd zeros = TransmissionZeros(model.A, model.B, design.C_t, structure);
     for (Eigen::Index k = 0; k < zeros.size(); ++k) requested.push_back(zeros[k]);
   }

@@ -13,6 +13,18 @@
 // poles at the transmission zeros (internal dynamics, which must be stable).
 // In matrix form (gain file kind "dynamic_inversion"):
 //   u = K_x x + K_i eta + K_r r,   eta_dot = r - C_t x.
+//
+// Outer loop (time-scale separation, the usual helicopter speed loop): a tracked output y_i
+// may be controlled through an inner output z_i (e.g. u through the pitch attitude theta).
+// Then z_i is inverted at its own relative degree rho_z without integrator,
+//   nu_i = c_0 (r_z - z_i) - sum_{k=1}^{rho_z - 1} c_k C_z A^k x,   (rho_z inner poles)
+// and the inner command is a PI on the outer error,
+//   r_z = k_p (r_i - y_i) + k_i eta_i,   eta_i = int (r_i - y_i),
+// with k_p, k_i placing the two outer poles p1, p2 on the one-state approximation
+// y_dot = a y + b z (a = C_y A C_y^T / |C_y|^2, b = C_y A C_z^T / |C_z|^2: both outputs are
+// states or combinations of states): k_p = (a - p1 - p2) / b, k_i = p1 p2 / b. The exact
+// closed loop is then checked, not assumed (poles reported, unstable refused). The gain file
+// keeps the form above (eta still integrates r_i - y_i).
 
 #include <string>
 #include <vector>
@@ -34,6 +46,11 @@ struct DynamicInversionOptions {
   /// structural degrees is singular; the closed loop is then checked, not assumed: its
   /// eigenvalues are reported against the requested poles and an unstable loop fails.
   std::vector<int> relative_degrees;
+  /// Per tracked output: the inner output it is controlled through ("" = none, then
+  /// `poles` has rho_i + 1 entries; otherwise `poles` has rho_z entries for the inner loop
+  /// and `outer_poles` the two poles of the outer PI loop). Empty vector: no outer loops.
+  std::vector<std::string> inner_outputs;
+  std::vector<Eigen::VectorXcd> outer_poles;  ///< per tracked output, 2 poles (1/s) or empty
   std::string Validate() const;
 };
 
@@ -48,7 +65,10 @@ struct DynamicInversionSummary {
 };
 
 struct DynamicInversionDesign {
-  std::vector<int> relative_degrees;
+  std::vector<int> relative_degrees;  ///< of the inverted rows (the inner output's for an outer loop)
+  /// Per tracked output with an outer loop: the PI gains k_p (inner unit per outer unit) and
+  /// k_i (per s), and the approximation's a (1/s), b; zeros elsewhere.
+  Eigen::VectorXd outer_kp, outer_ki, outer_a, outer_b;
   Eigen::MatrixXd C_t;  ///< p_t x n
   Eigen::MatrixXd K_x;  ///< m x n
   Eigen::MatrixXd K_i;  ///< m x p_t

@@ -114,5 +114,33 @@ design:
   std::filesystem::remove_all(out);
 }
 
+// Outer-loop DI keys: a wrong inner output or an unknown key is bad input (exit 2) naming it.
+TEST(DesignCli, OuterLoopBadInputNamesTheKey) {
+  const std::string out = MakeTempDir("design_bad_outer");
+  const std::string config = out + "/config.yaml";
+  const std::string head = R"(model: {params: xcell60}
+trim: {maneuver: {kind: straight, forward: {value: 28, unit: ft/s}}}
+linearize: {reduce: {subset: longitudinal}, outputs: [u, w, q, theta, Omega]}
+design:
+  kind: dynamic_inversion
+  dynamic_inversion:
+    tracked_outputs: [u, w, Omega]
+    relative_degrees: {u: 3}
+    poles: {u: [-10, -12, -14], w: [-1.0, -1.5], Omega: [-2.0, -2.5]}
+)";
+  for (const auto& [loop, key] : std::vector<std::pair<std::string, std::string>>{
+           {"{u: {through: pitch, poles: [-0.7, -1.0]}}", "through"},
+           {"{u: {through: theta, poles: [-0.7]}}", "poles"},
+           {"{u: {through: theta, poles: [-0.7, -1.0], gain: 2}}", "gain"},
+           {"{speed: {through: theta, poles: [-0.7, -1.0]}}", "speed"}}) {
+    WriteText(config, head + "    outer_loops: " + loop + "\n");
+    const auto result = RunCli({"design", "--config", config, "--out", out});
+    EXPECT_EQ(result.exit_code, 2) << loop << result.out << result.err;
+    EXPECT_NE(result.err.find(key), std::string::npos) << loop << ": " << result.err;
+    EXPECT_NE(result.err.find("config.yaml"), std::string::npos) << result.err;
+  }
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
 }  // namespace heliadapt::design

@@ -79,5 +79,64 @@ TEST(DynamicInversion, WrongPoleCountNamesTheRelativeDegree) {
   EXPECT_NE(design.summary.message.find("relative degree 2"), std::string::npos);
 }
 
+// Outer loop by hand: y_dot = a y + b z, z_dot = u (x = [y, z]); z inverted with one pole
+// -c0, y through z by a PI with poles p1, p2. The inner loop has unit DC gain, so the singular
+// perturbation gives a and b exactly, k_p = (a - p1 - p2) / b, k_i = p1 p2 / b, and the law
+// u = c0 (k_p (r - y) + k_i eta - z): K_x = [-c0 k_p, -c0], K_i = c0 k_i, K_r = c0 k_p.
+TEST(DynamicInversion, OuterLoopThroughAnInnerOutputMatchesHandGains) {
+  const double a = -0.1, b = -9.8, c0 = 1.0e4, p1 = -0.5, p2 = -0.8;
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(2, 2);
+  A << a, b, 0, 0;
+  B << 0, 1;
+  C.setIdentity();
+  linearize::LinearModel model = Plant(A, B, C.topRows(1));
+  model.C = C;
+  model.D = Eigen::MatrixXd::Zero(2, 1);
+  model.outputs = SignalLayout({{"y", "m/s", ""}, {"z", "rad", ""}});
+  DynamicInversionOptions options;
+  options.tracked_outputs = {"y"};
+  options.poles = {Eigen::VectorXcd::Constant(1, -c0)};
+  options.inner_outputs = {"z"};
+  options.outer_poles = {Eigen::Vector2cd(p1, p2)};
+  const DynamicInversionDesign design = DesignDynamicInversion(model, options);
+  ASSERT_TRUE(design.summary.ok) << design.summary.message;
+  const double kp = (a - p1 - p2) / b, ki = p1 * p2 / b;
+  EXPECT_NEAR(design.outer_a[0], a, 1e-12);
+  EXPECT_NEAR(design.outer_b[0], b, 1e-12);
+  EXPECT_NEAR(design.outer_kp[0], kp, 1e-14);
+  EXPECT_NEAR(design.outer_ki[0], ki, 1e-14);
+  Eigen::MatrixXd Kx(1, 2);
+  Kx << -c0 * kp, -c0;
+  EXPECT_MATRIX_NEAR(design.K_x, Kx, 1e-12, 0.0);
+  EXPECT_NEAR(design.K_i(0, 0), c0 * ki, 1e-10);
+  EXPECT_NEAR(design.K_r(0, 0), c0 * kp, 1e-10);
+  // With the inner pole 10^4 times faster the outer poles are reached to O(|p| / c0).
+  ASSERT_EQ(design.poles_requested.size(), 3);
+  EXPECT_LT(design.summary.max_pole_error, 1e-3);
+  EXPECT_GT(design.summary.max_pole_error, 1e-8);  // the time-scale separation is an approximation
+  Eigen::MatrixXd C_cl = Eigen::MatrixXd::Zero(1, 3);
+  C_cl(0, 0) = 1.0;
+  EXPECT_NEAR((C_cl * design.A_cl.inverse() * design.B_cl)(0, 0), -1.0, 1e-12);
+}
+
+TEST(DynamicInversion, OuterLoopNeedsTheInnerOutputToMoveTheOuter) {
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(2, 2);
+  A << -0.1, 0, 0, 0;  // z does not reach y
+  B << 0, 1;
+  C.setIdentity();
+  linearize::LinearModel model = Plant(A, B, C.topRows(1));
+  model.C = C;
+  model.D = Eigen::MatrixXd::Zero(2, 1);
+  model.outputs = SignalLayout({{"y", "m/s", ""}, {"z", "rad", ""}});
+  DynamicInversionOptions options;
+  options.tracked_outputs = {"y"};
+  options.poles = {Eigen::VectorXcd::Constant(1, -5.0)};
+  options.inner_outputs = {"z"};
+  options.outer_poles = {Eigen::Vector2cd(-0.5, -0.8)};
+  const DynamicInversionDesign design = DesignDynamicInversion(model, options);
+  EXPECT_FALSE(design.summary.ok);
+  EXPECT_EQ(design.summary.termination, "inner_output_does_not_drive_outer");
+}
+
 }  // namespace
 }  // namespace heliadapt::design
