@@ -76,12 +76,16 @@ controllers:
       kind: dynamic_inversion
       dynamic_inversion:
         tracked_outputs: [u, w, Omega]
-        # u is inverted through the pitch attitude (degree 4: pitch cyclic -> flapping -> q ->
-        # theta -> u), the classical helicopter speed loop. At its structural degree 1 only the
-        # collective's thrust tilt reaches u_dot and L is singular; at degree 2 (through the
-        # flapping alone) the zero dynamics are unstable (+1.1 1/s); see docs/design.md.
-        relative_degrees: {u: 4}
+        # u through the pitch attitude (the classical helicopter speed loop, in two time
+        # scales): theta is inverted at degree 3 (pitch cyclic -> flapping -> q -> theta; the
+        # collective's direct pitching moment, degree 2, is neglected) with poles a decade
+        # faster than the outer PI on u, whose poles are at the LQ design's slowest closed-loop
+        # poles (-0.73, |-1.13 +- 0.84i| = 1.4). Inverting u itself (degree 4 through theta)
+        # has unstable internal dynamics at circle point 7; see docs/design.md.
+        outer_loops:
+          u: {through: theta, poles: [-0.7, -1.0]}
+        relative_degrees: {u: 3}
         poles:
-          u: [-0.8, -1.0, -1.2, -1.4, -1.6]
+          u: [-10, -12, -14]
           w: [-1.0, -1.5]
           Omega: [-2.0, -2.5]

@@ -131,18 +131,55 @@ TEST(ScenarioCli, PipelineWritesEveryStage) {
   fs::remove_all(out);
 }
 
-TEST(ScenarioCli, Task2RunsTheGainScheduleAndNamesTheDiFailure) {
+// Measured: the cascaded DI (u through theta) is designed at all 12 points and tracks the circle
+// closer than the adaptive controller (cycle 8, u: 0.021 vs 0.172 m/s): the paper's claim does
+// not hold on our model (docs/scenarios.md).
+TEST(ScenarioCli, Task2RunsEveryControllerOnTheGainSchedule) {
   const std::string out = MakeTempDir("e2e_task2");
   const CliResult r = RunCli({"compare", "--config", SourcePath("examples/task2_circle_20pct.yaml"), "--out", out});
-  EXPECT_EQ(r.exit_code, 3) << r.err;  // the DI baseline has unstable internal dynamics at point 7
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto report = Report(out + "/compare.json");
-  EXPECT_EQ(report["controllers"]["di"]["design_failure"]["kind"], "unstable_internal_dynamics");
-  for (const char* name : {"lq", "full_state_adaptive"}) {
+  for (const char* name : {"lq", "full_state_adaptive", "di"}) {
     const auto& c = report["controllers"][name];
     EXPECT_EQ(c["diverged"], false) << name;
     EXPECT_EQ(c["cycles"].size(), 10u) << name;
     EXPECT_EQ(c["num_parameters"].get<int>() % 12, 0) << name;  // twelve scheduled points
   }
+  const auto& points = report["controllers"]["di"]["design"]["points"];
+  ASSERT_EQ(points.size(), 12u);
+  for (const auto& point : points) EXPECT_EQ(point["dynamic_inversion"]["outer_loops"]["u"]["through"], "theta");
+  const auto cycle8 = [&](const char* name, const char* output) {
+    return report["controllers"][name]["cycles"][7]["metrics"][output]["rms_error"].get<double>();
+  };
+  EXPECT_LT(cycle8("di", "u"), 0.05);
+  EXPECT_LT(cycle8("di", "u"), cycle8("full_state_adaptive", "u"));
+  EXPECT_LT(cycle8("full_state_adaptive", "w"), 0.5 * cycle8("lq", "w"));
+  fs::remove_all(out);
+}
+
+// Inverting u itself at degree 4 (no outer loop) fails at circle point 7, which is why the
+// example controls u through theta. The failure is a design failure: exit 3, the others run.
+TEST(ScenarioCli, Task2DegreeFourDiNamesTheUnstablePoint) {
+  const std::string out = MakeTempDir("e2e_task2_deg4");
+  const std::string config = ReadText(SourcePath("examples/task2_circle_20pct.yaml"));
+  std::string degree4;
+  std::istringstream lines(config);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("outer_loops:") != std::string::npos || line.find("through: theta") != std::string::npos) continue;
+    if (line.find("relative_degrees: {u: 3}") != std::string::npos) line = "        relative_degrees: {u: 4}";
+    if (line.find("u: [-10, -12, -14]") != std::string::npos) line = "          u: [-0.8, -1.0, -1.2, -1.4, -1.6]";
+    degree4 += line + "\n";
+  }
+  ASSERT_NE(degree4.find("{u: 4}"), std::string::npos);
+  ASSERT_NE(degree4.find("-1.6]"), std::string::npos);
+  const std::string path = out + "/task2_degree4.yaml";
+  WriteText(path, degree4);
+  const CliResult r = RunCli({"compare", "--config", path, "--out", out});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const auto report = Report(out + "/compare.json");
+  EXPECT_EQ(report["controllers"]["di"]["design_failure"]["kind"], "unstable_internal_dynamics");
+  EXPECT_NE(report["controllers"]["di"]["design_failure"].dump().find("point 7"), std::string::npos);
+  EXPECT_EQ(report["controllers"]["full_state_adaptive"]["diverged"], false);
   fs::remove_all(out);
 }
 
