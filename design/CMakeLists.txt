@@ -3,6 +3,7 @@
 heliadapt_add_module(design
   SOURCES
     riccati.cc
+    lyapunov.cc
     lq.cc
     structure.cc
     bezout.cc

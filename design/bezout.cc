@@ -14,6 +14,7 @@
 #include <Eigen/SparseCore>
 
 #include "core/error.h"
+#include "design/lyapunov.h"
 
 namespace heliadapt::design {
 namespace {
@@ -239,6 +240,87 @@ Eigen::MatrixXd HighFrequencyGain(const MatrixCoefficients& Z_p, const MatrixCoe
   return L * Gamma.inverse();
 }
 
+namespace {
+
+// H2 inner products <w phi_a, w phi_b> = (1/2 pi) int (w phi_a)(j omega) conj((w phi_b)(j omega))
+// d omega of w = 1/r_m with the basis phi_0 = 1, phi_(1+j) = s^j / r_q (j = 0..q): the
+// output Gramian C P C^T of one realisation driven by unit white noise, (q + 2) x (q + 2).
+// Controllable companion forms (states eta, s eta, ...): 1/r_m (degree rho >= 1), then 1/r_q
+// driven by its output; s^q / r_q is read as w - a^T x_2 (a: r_q's lower coefficients).
+bool FilterBasisGram(const Eigen::VectorXd& r_m, const Eigen::VectorXd& r_q, Eigen::MatrixXd* gram,
+                     std::string* problem) {
+  const int rho = static_cast<int>(r_m.size()) - 1, q = static_cast<int>(r_q.size()) - 1, n = rho + q;
+  if (rho < 1) {
+    *problem = "the reference model must be strictly proper (deg r_m >= 1)";
+    return false;
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), B = Eigen::MatrixXd::Zero(n, 1), C = Eigen::MatrixXd::Zero(q + 2, n);
+  for (int k = 0; k + 1 < rho; ++k) A(k, k + 1) = 1.0;
+  for (int k = 0; k < rho; ++k) A(rho - 1, k) = -r_m[k] / r_m[rho];
+  B(rho - 1, 0) = 1.0 / r_m[rho];
+  for (int k = 0; k + 1 < q; ++k) A(rho + k, rho + k + 1) = 1.0;
+  for (int k = 0; k < q; ++k) A(rho + q - 1, rho + k) = -r_q[k];
+  if (q > 0) A(rho + q - 1, 0) = 1.0;  // x_2 is driven by w = eta
+  C(0, 0) = 1.0;
+  for (int j = 0; j < q; ++j) C(1 + j, rho + j) = 1.0;
+  C(1 + q, 0) = 1.0;
+  for (int k = 0; k < q; ++k) C(1 + q, rho + k) = -r_q[k];
+  const LyapunovResult gramian = SolveContinuousLyapunov(A, B * B.transpose());
+  if (!gramian.ok || gramian.residual > 1e-8) {
+    *problem = "controllability Gramian of the filter basis: " + gramian.message + " (residual " +
+               std::to_string(gramian.residual) + ")";
+    return false;
+  }
+  *gram = C * gramian.X * C.transpose();
+  return true;
+}
+
+}  // namespace
+
+// The choice of X + N Z minimising the H2 norm of the output's response to unit white input
+// disturbances d and output noise n (docs/design.md): with eq. 23 the closed loop has
+//   y = W_m K_0^-1 (I - Z_c / r_q) d + W_m K_0^-1 (Z_d / r_q) n   (r -> y stays W_m),
+// both affine in Theta. Row i of W_m K_0^-1 is w_i k_i (w_i = 1/r_m,i, k_i row i of K_0^-1),
+// so with Y = X K_0^-T the cost splits into one quadratic per column i of Y, whose
+// free part Y_i = Y_p,i + N z_i is independent of the others.
+bool SelectH2FreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd& K_0, const Eigen::MatrixXd& N,
+                            Eigen::MatrixXd* X, double* cost, std::string* message) {
+  const int m = static_cast<int>(K_0.rows()), q = problem.nu - 1;
+  const Eigen::Index cols = X->rows();
+  const Eigen::MatrixXd K = K_0.inverse();
+  Eigen::MatrixXd Y = *X * K.transpose();
+  *cost = 0.0;
+  for (int i = 0; i < m; ++i) {
+    Eigen::MatrixXd gram;
+    if (!FilterBasisGram(problem.r_m[static_cast<std::size_t>(i)], problem.r_q, &gram, message)) return false;
+    // J_i(y) = y^T H y - 2 g^T y + c over the column y of Y; rows of X are (block b, channel c):
+    // blocks 0..q-1 hold C_(b+1) (basis s^b / r_q), blocks q..2q hold D_(b-q) (s^(b-q) / r_q).
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(cols, cols);
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(cols);
+    double constant = 0.0;
+    for (int c = 0; c < m; ++c) {
+      for (int b = 0; b < q; ++b) {
+        g[b * m + c] += K(i, c) * gram(0, 1 + b);
+        for (int b2 = 0; b2 < q; ++b2) H(b * m + c, b2 * m + c) += gram(1 + b, 1 + b2);
+      }
+      for (int j = 0; j <= q; ++j)
+        for (int j2 = 0; j2 <= q; ++j2) H((q + j) * m + c, (q + j2) * m + c) += gram(1 + j, 1 + j2);
+      constant += K(i, c) * K(i, c) * gram(0, 0);
+    }
+    if (N.cols() > 0) {
+      const Eigen::VectorXd y_p = Y.col(i);
+      const Eigen::MatrixXd NHN = N.transpose() * H * N;
+      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(NHN);
+      const Eigen::VectorXd z = cod.solve(N.transpose() * (g - H * y_p));
+      Y.col(i) = y_p + N * z;
+    }
+    *cost += Y.col(i).dot(H * Y.col(i)) - 2.0 * g.dot(Y.col(i)) + constant;
+  }
+  *X = Y * K_0.transpose();
+  return true;
+}
+
+
 BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOptions& options) {
   const auto start = Clock::now();
   HELIADAPT_CHECK(options.Validate().empty(), options.Validate());
@@ -408,12 +490,34 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
     for (const auto& e : entries) dense(e.row(), e.col()) += e.value();
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(dense);
     cod.setThreshold(options.rank_tolerance);
-    X = cod.solve(rhs);
+    X = col_scale.asDiagonal() * cod.solve(rhs);
     if (cod.rank() != rank) {
       summary.message = "dense rank " + std::to_string(cod.rank()) + " differs from SPQR's rank " + std::to_string(rank);
     }
+    const Eigen::Index nullity = cols - cod.rank();
+    if (nullity > 0 && options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
+      // Null space of the equilibrated M from a QR of its transpose (the trailing columns of
+      // Q), mapped to Theta's coordinates, N = D_c N_y: every solution is X + N Z.
+      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(dense.transpose());
+      const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(cols, cols);
+      const Eigen::MatrixXd N = col_scale.asDiagonal() * Q.rightCols(nullity);
+      if (options.free_parameters == BezoutSolveOptions::FreeParameters::kMinimumNormTheta) {
+        X -= N * N.colPivHouseholderQr().solve(X);  // the point of X + N Z nearest 0
+      } else {
+        std::string problem_h2;
+        if (!SelectH2FreeParameters(problem, solution.controller.K_0, N, &X, &summary.h2_cost, &problem_h2))
+          return Fail(solution, "h2_selection_failed", problem_h2, start);
+      }
+    }
   }
-  X = col_scale.asDiagonal() * X;
+  if (options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumH2) {
+    // The same cost for the chosen solution, for comparison (N with no columns: X unchanged).
+    Eigen::MatrixXd unchanged = X;
+    std::string ignored;
+    if (!SelectH2FreeParameters(problem, solution.controller.K_0, Eigen::MatrixXd(cols, 0), &unchanged,
+                                &summary.h2_cost, &ignored))
+      summary.h2_cost = std::numeric_limits<double>::quiet_NaN();
+  }
   summary.free_parameters = m * (cols - summary.rank);
   summary.unique = summary.rank == cols;
 

@@ -58,6 +58,17 @@ struct BezoutSolveOptions {
   /// Leading coefficients of the right side that must cancel are accepted up to this
   /// relative size (else the system is inconsistent: wrong W_m degrees or K_0).
   double cancellation_tolerance = 1e-9;
+  /// Which of the solutions when M has a null space (m nu > n); all give the same nominal
+  /// loop r -> y = W_m, and every right coprime MFD of the plant gives the same solution set.
+  /// kMinimumNormEquilibrated (the default): the minimum-norm solution of the equilibrated
+  /// unknowns D_c^-1 Theta^T, D_c from M's column norms (each parameter weighted by the size
+  /// of the R_p or Z_p coefficients it multiplies); these follow the MFD's normalisation, so
+  /// another MFD construction selects another controller. kMinimumNormTheta: the minimum-norm
+  /// Theta, independent of the MFD. kMinimumH2: the solution minimising the H2 norm of the
+  /// output's response to unit white input disturbances and output noise (SelectH2FreeParameters),
+  /// independent of the MFD. docs/design.md has the measured robustness of each.
+  enum class FreeParameters { kMinimumNormEquilibrated, kMinimumNormTheta, kMinimumH2 };
+  FreeParameters free_parameters = FreeParameters::kMinimumNormEquilibrated;
   std::string Validate() const;
 };
 
@@ -76,6 +87,9 @@ struct BezoutSolveSummary {
   double system_residual = 0.0;     ///< ||M X - F||_F / (||M||_F ||X||_F + ||F||_F)
   double bezout_residual = 0.0;     ///< eq. 23 as polynomials, relative (see docs/design.md)
   double leading_cancellation = 0.0;  ///< largest dropped leading coefficient, relative
+  /// ||W_m K_0^-1 (I - Z_c / r_q)||_2^2 + ||W_m K_0^-1 Z_d / r_q||_2^2 of the chosen solution
+  /// (the cost kMinimumH2 minimises; NaN when a Gramian failed).
+  double h2_cost = 0.0;
   double solve_time_s = 0.0;
   std::string BriefReport() const;
 };
@@ -114,6 +128,18 @@ std::vector<int> ColumnDegrees(const MatrixCoefficients& P, double relative_tol 
 /// SPQR is used rather than a dense QR because M is sparse and block-structured and SPQR's
 /// rank-revealing factorization gives the rank used by the consistency check.
 BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOptions& options = {});
+
+/// The solution of eq. 23 with the smallest H2 norm of the output's response to unit white
+/// input disturbances d and output noise n. Eq. 23 makes the closed-loop operator fixed,
+///   y = W_m K_0^-1 (I - Z_c / r_q) d + W_m K_0^-1 (Z_d / r_q) n,
+/// so the cost is quadratic in Theta: with X = Theta^T (m (2 nu - 1) x m, rows [C_1 .. C_q,
+/// D_0 .. D_q] by channel) and the solutions X + N Z (N: null space of M, m (2 nu - 1) x f),
+/// the minimiser is found column by column of X K_0^-T. The H2 inner products of
+/// (1/r_m,i) s^j / r_q come from controllability Gramians (SolveContinuousLyapunov).
+/// Returns false with `message` when a Gramian fails. `cost` is the minimised value. With N of
+/// no columns X is kept and `cost` is its value.
+bool SelectH2FreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd& K_0, const Eigen::MatrixXd& N,
+                            Eigen::MatrixXd* X, double* cost, std::string* message);
 
 // ---- Independent verification: the closed loop as a state-space model ----------------------
 

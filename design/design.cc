@@ -136,6 +136,15 @@ void DesignLqPoint(const linearize::LinearModel& model, const LqOptions& options
   if (!out->ok) out->failure = lq.summary.termination, out->message = lq.summary.message;
 }
 
+const char* FreeParameterChoiceName(BezoutSolveOptions::FreeParameters choice) {
+  switch (choice) {
+    case BezoutSolveOptions::FreeParameters::kMinimumNormTheta: return "min_norm_theta";
+    case BezoutSolveOptions::FreeParameters::kMinimumH2: return "min_h2";
+    case BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated: break;
+  }
+  return "min_norm_equilibrated";
+}
+
 void DesignDiPoint(const linearize::LinearModel& model, const DynamicInversionOptions& options, PointDesign* out) {
   const DynamicInversionDesign di = DesignDynamicInversion(model, options);
   out->summary = di.summary.BriefReport();
@@ -255,6 +264,8 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
                            {"rank", s.rank},
                            {"rank_augmented", s.rank_augmented},
                            {"free_parameters", s.free_parameters},
+                           {"free_parameter_choice", FreeParameterChoiceName(o.solve.free_parameters)},
+                           {"h2_cost", s.h2_cost},
                            {"unique", s.unique},
                            {"condition_estimate", s.condition_estimate},
                            {"system_residual", s.system_residual},
@@ -402,6 +413,11 @@ DesignOptions ReadDesignOptions(const ConfigNode& node, const linearize::LinearM
       throw b.Error("reference_poles", "needs one list per output of the square plant (" + std::to_string(m) + ")");
     o.precompensate = b.Get<bool>("precompensate", true);
     o.solve.rank_tolerance = b.GetInRange("rank_tolerance", o.solve.rank_tolerance, 1e-16, 1e-3, "relative");
+    const std::string choice =
+        b.GetChoice("free_parameters", {"min_norm_equilibrated", "min_norm_theta", "min_h2"}, "min_norm_equilibrated");
+    o.solve.free_parameters = choice == "min_norm_theta" ? BezoutSolveOptions::FreeParameters::kMinimumNormTheta
+                              : choice == "min_h2"       ? BezoutSolveOptions::FreeParameters::kMinimumH2
+                                                         : BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated;
     o.max_pole_error = b.GetInRange("max_pole_error", o.max_pole_error, 0.0, 1.0, "relative");
     o.max_model_match_error = b.GetInRange("max_model_match_error", o.max_model_match_error, 0.0, 1.0, "relative");
   }

@@ -1,5 +1,6 @@
 // `heliadapt design` end to end through the built executable (tests/support/cli_runner.h).
 #include <filesystem>
+#include <map>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -71,6 +72,56 @@ TEST(DesignCli, BezoutHoverPlacesThePoles) {
   EXPECT_EQ(gains.kind, "bezout");
   EXPECT_NE(gains.points[0].Find("K_0"), nullptr);
   EXPECT_NE(gains.points[0].Find("D_0"), nullptr);
+  std::filesystem::remove_all(out);
+}
+
+// The hover Bezout system has free parameters (40 per right-hand side). The minimum-norm Theta
+// and the minimum-H2 choice are the same whichever MFD construction is used (every right
+// coprime MFD of the plant gives the same solution set); the default, minimum norm of the
+// equilibrated unknowns, is not. Measured: 4.9e-8, 4.6e-8 and 1.19 relative; H2 costs 6987
+// (min_h2) < 1.70e4 (default) < 2.80e5 (min_norm_theta).
+TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
+  const std::string out = MakeTempDir("design_free_parameters");
+  const std::string base = ReadText(SourcePath("examples/design_bezout_hover.yaml"));
+  std::map<std::string, double> h2_cost;
+  auto design = [&](const std::string& construction, const std::string& choice) {
+    std::string config = base;
+    config.replace(config.find("\nmfd:\n"), 6, "\nmfd:\n  construction: " + construction + "\n");
+    config.replace(config.find("\n  bezout:\n"), 11, "\n  bezout:\n    free_parameters: " + choice + "\n");
+    const std::string folder = out + "/" + construction + "_" + choice;
+    std::filesystem::create_directories(folder);
+    WriteText(folder + "/config.yaml", config);
+    const auto result = RunCli({"design", "--config", folder + "/config.yaml", "--out", folder});
+    EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+    const nlohmann::json report = ReadReport(folder);
+    EXPECT_EQ(report["bezout"]["free_parameter_choice"], choice);
+    h2_cost[construction + "_" + choice] = report["bezout"]["h2_cost"].get<double>();
+    const GainFile gains = LoadGainFile(folder + "/gains_bezout_hover.json");
+    std::vector<Eigen::MatrixXd> theta;
+    for (const GainMatrix& matrix : gains.points.at(0).matrices)
+      if (matrix.name[0] == 'C' || matrix.name[0] == 'D') theta.push_back(matrix.values);
+    return theta;
+  };
+  auto relative_difference = [](const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b) {
+    EXPECT_EQ(a.size(), b.size());
+    double difference = 0.0, scale = 0.0;
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+      difference = std::max(difference, (a[k] - b[k]).cwiseAbs().maxCoeff());
+      scale = std::max(scale, a[k].cwiseAbs().maxCoeff());
+    }
+    return difference / scale;
+  };
+  const auto theta_orthogonal = design("orthogonal", "min_norm_theta");
+  ASSERT_EQ(theta_orthogonal.size(), 9u);  // C_1..C_4, D_0..D_4 at nu = 5
+  EXPECT_LT(relative_difference(theta_orthogonal, design("structure_theorem", "min_norm_theta")), 1e-6);
+  EXPECT_LT(relative_difference(design("orthogonal", "min_h2"), design("structure_theorem", "min_h2")), 1e-6);
+  EXPECT_GT(relative_difference(design("orthogonal", "min_norm_equilibrated"),
+                                design("structure_theorem", "min_norm_equilibrated")),
+            1e-2);
+  EXPECT_NEAR(h2_cost["orthogonal_min_h2"], h2_cost["structure_theorem_min_h2"], 1e-6 * h2_cost["orthogonal_min_h2"]);
+  for (const char* other : {"orthogonal_min_norm_theta", "orthogonal_min_norm_equilibrated",
+                            "structure_theorem_min_norm_equilibrated"})
+    EXPECT_LT(h2_cost["orthogonal_min_h2"], h2_cost[other]) << other;
   std::filesystem::remove_all(out);
 }
 
