@@ -321,6 +321,112 @@ bool SelectH2FreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd&
 }
 
 
+// The choice minimising ||T_i||_2^2 + ||T_o||_2^2, the complementary sensitivities at the plant
+// input and output (robust stability against multiplicative input and output uncertainty).
+// With eq. 23 (docs/design.md):
+//   T_i = (I - G) + G Z_c / r_q,  G = (R_m W_p)^-1 K_0^-1 = W_p^-1 W_m K_0^-1 (biproper, G(inf) = I),
+//   T_o = W_m K_0^-1 Z_d / r_q,
+// both affine in Theta, so the cost is a quadratic in vec(X) (X = Theta^T, cols x m, entry
+// (a, r) at r cols + a) minimised over X + N Z. G from the state space of the plant:
+// R_m W_p = Phi (sI - A)^-1 B + L with Phi_i = sum_k r_m,i[k] C_i A^k, L_i = C_i A^(rho_i-1) B,
+// so G = (A - B L^-1 Phi, B L^-1 K, -L^-1 Phi, L^-1 K); its poles are the plant's transmission
+// zeros and the roots of r_m (stable for a minimum-phase plant). The inner products of
+// [I - G, G s^b / r_q] are B^T Q B with Q the observability Gramian of one realisation.
+bool SelectComplementaryFreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd& K_0,
+                                       const Eigen::MatrixXd& N, Eigen::MatrixXd* X, double* cost,
+                                       std::string* message) {
+  const int m = static_cast<int>(K_0.rows()), q = problem.nu - 1;
+  const int cols = static_cast<int>(X->rows());
+  if (problem.A.size() == 0) {
+    *message = "the complementary-sensitivity choice needs the plant's state space (BezoutProblem::A, B, C)";
+    return false;
+  }
+  const Eigen::MatrixXd& A = problem.A;
+  const int n = static_cast<int>(A.rows());
+  const Eigen::MatrixXd K = K_0.inverse();
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Zero(m, n), L(m, m);
+  for (int i = 0; i < m; ++i) {
+    const Eigen::VectorXd& r_m = problem.r_m[static_cast<std::size_t>(i)];
+    const int rho = static_cast<int>(r_m.size()) - 1;
+    Eigen::RowVectorXd row = problem.C.row(i);
+    for (int k = 0; k <= rho; ++k) {
+      if (k == rho - 1) L.row(i) = row * problem.B;
+      Phi.row(i) += r_m[k] * row;
+      row = row * A;
+    }
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> L_lu(L);
+  if (!L_lu.isInvertible()) {
+    *message = "L = [C_i A^(rho_i - 1) B] is singular";
+    return false;
+  }
+  const Eigen::MatrixXd A_g = A - problem.B * L_lu.solve(Phi), B_g = problem.B * L_lu.solve(K), C_g = -L_lu.solve(Phi);
+  // Filter bank sum_b (s^b / r_q) u_(r,b) per channel r in observer companion form.
+  const int nf = m * q, nt = n + nf, ni = m + nf;
+  Eigen::MatrixXd A_t = Eigen::MatrixXd::Zero(nt, nt), B_t = Eigen::MatrixXd::Zero(nt, ni), C_t = Eigen::MatrixXd::Zero(m, nt);
+  Eigen::MatrixXd C_f = Eigen::MatrixXd::Zero(m, nf);
+  for (int r = 0; r < m; ++r) {
+    const int o = n + r * q;
+    for (int k = 0; k < q; ++k) {
+      if (k > 0) A_t(o + k, o + k - 1) = 1.0;
+      A_t(o + k, o + q - 1) = -problem.r_q[k];
+      B_t(o + k, m + r * q + k) = 1.0;
+    }
+    if (q > 0) C_f(r, r * q + q - 1) = 1.0;
+  }
+  A_t.topLeftCorner(n, n) = A_g;
+  A_t.topRightCorner(n, nf) = B_g * C_f;
+  B_t.topLeftCorner(n, m) = -B_g;
+  C_t.leftCols(n) = C_g;
+  C_t.rightCols(nf) = C_f;
+  const LyapunovResult gramian = SolveContinuousLyapunov(A_t.transpose(), C_t.transpose() * C_t);
+  if (!gramian.ok || gramian.residual > 1e-8) {
+    *message = "observability Gramian of the complementary sensitivity: " + gramian.message + " (residual " +
+               std::to_string(gramian.residual) + ")";
+    return false;
+  }
+  const Eigen::MatrixXd Gamma = B_t.transpose() * gramian.X * B_t;  // ni x ni
+
+  // J(v) = v^T H v - 2 g^T v + constant over v = vec(X).
+  const int nv = cols * m;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nv, nv);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(nv);
+  double constant = 0.0;
+  auto index = [cols](int row, int column) { return column * cols + row; };
+  for (int c = 0; c < m; ++c) {  // T_i, column c: input d = e_c plus the C blocks of channel c
+    constant += Gamma(c, c);
+    for (int r = 0; r < m; ++r)
+      for (int b = 0; b < q; ++b) {
+        const int u = m + r * q + b, v = index(b * m + c, r);
+        g[v] -= Gamma(c, u);
+        for (int r2 = 0; r2 < m; ++r2)
+          for (int b2 = 0; b2 < q; ++b2) H(v, index(b2 * m + c, r2)) += Gamma(u, m + r2 * q + b2);
+      }
+  }
+  for (int i = 0; i < m; ++i) {  // T_o: row i of W_m K_0^-1 is w_i k_i
+    Eigen::MatrixXd gram;
+    if (!FilterBasisGram(problem.r_m[static_cast<std::size_t>(i)], problem.r_q, &gram, message)) return false;
+    for (int c = 0; c < m; ++c)
+      for (int j = 0; j <= q; ++j)
+        for (int j2 = 0; j2 <= q; ++j2)
+          for (int r = 0; r < m; ++r)
+            for (int r2 = 0; r2 < m; ++r2)
+              H(index((q + j) * m + c, r), index((q + j2) * m + c, r2)) += K(i, r) * K(i, r2) * gram(1 + j, 1 + j2);
+  }
+  Eigen::VectorXd v = Eigen::Map<const Eigen::VectorXd>(X->data(), nv);
+  if (N.cols() > 0) {
+    const Eigen::Index f = N.cols();
+    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(nv, f * m);  // I_m (x) N
+    for (int r = 0; r < m; ++r) T.block(r * cols, r * f, cols, f) = N;
+    const Eigen::MatrixXd TH = T.transpose() * H;
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(TH * T);
+    v += T * cod.solve(T.transpose() * g - TH * v);
+  }
+  *cost = v.dot(H * v) - 2.0 * g.dot(v) + constant;
+  *X = Eigen::Map<const Eigen::MatrixXd>(v.data(), cols, m);
+  return true;
+}
+
 BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOptions& options) {
   const auto start = Clock::now();
   HELIADAPT_CHECK(options.Validate().empty(), options.Validate());
@@ -505,18 +611,27 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
         X -= N * N.colPivHouseholderQr().solve(X);  // the point of X + N Z nearest 0
       } else {
         std::string problem_h2;
-        if (!SelectH2FreeParameters(problem, solution.controller.K_0, N, &X, &summary.h2_cost, &problem_h2))
-          return Fail(solution, "h2_selection_failed", problem_h2, start);
+        const bool selected =
+            options.free_parameters == BezoutSolveOptions::FreeParameters::kMinimumH2
+                ? SelectH2FreeParameters(problem, solution.controller.K_0, N, &X, &summary.h2_cost, &problem_h2)
+                : SelectComplementaryFreeParameters(problem, solution.controller.K_0, N, &X,
+                                                    &summary.h2_complementary_cost, &problem_h2);
+        if (!selected) return Fail(solution, "h2_selection_failed", problem_h2, start);
       }
     }
   }
-  if (options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumH2) {
-    // The same cost for the chosen solution, for comparison (N with no columns: X unchanged).
+  {
+    // Both costs of the chosen solution, for comparison (N with no columns: X unchanged).
     Eigen::MatrixXd unchanged = X;
     std::string ignored;
-    if (!SelectH2FreeParameters(problem, solution.controller.K_0, Eigen::MatrixXd(cols, 0), &unchanged,
-                                &summary.h2_cost, &ignored))
+    const Eigen::MatrixXd none(cols, 0);
+    if (options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumH2 &&
+        !SelectH2FreeParameters(problem, solution.controller.K_0, none, &unchanged, &summary.h2_cost, &ignored))
       summary.h2_cost = std::numeric_limits<double>::quiet_NaN();
+    if (options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumH2Complementary &&
+        (problem.A.size() == 0 || !SelectComplementaryFreeParameters(problem, solution.controller.K_0, none, &unchanged,
+                                                                      &summary.h2_complementary_cost, &ignored)))
+      summary.h2_complementary_cost = std::numeric_limits<double>::quiet_NaN();
   }
   summary.free_parameters = m * (cols - summary.rank);
   summary.unique = summary.rank == cols;

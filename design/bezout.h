@@ -49,6 +49,9 @@ struct BezoutProblem {
   Eigen::VectorXd r_q;               ///< monic Hurwitz, degree nu - 1 (lowest power first)
   std::vector<Eigen::VectorXd> r_m;  ///< m monic Hurwitz r_m,i: W_m = diag(1/r_m,i)
   Eigen::MatrixXd K_0;               ///< m x m; empty: K_p^-1 from HighFrequencyGain
+  /// Optional state space of the same plant, y = C (sI - A)^-1 B u (n x n, n x m, m x n);
+  /// needed only by FreeParameters::kMinimumH2Complementary.
+  Eigen::MatrixXd A, B, C;
 };
 
 struct BezoutSolveOptions {
@@ -66,8 +69,11 @@ struct BezoutSolveOptions {
   /// another MFD construction selects another controller. kMinimumNormTheta: the minimum-norm
   /// Theta, independent of the MFD. kMinimumH2: the solution minimising the H2 norm of the
   /// output's response to unit white input disturbances and output noise (SelectH2FreeParameters),
-  /// independent of the MFD. docs/design.md has the measured robustness of each.
-  enum class FreeParameters { kMinimumNormEquilibrated, kMinimumNormTheta, kMinimumH2 };
+  /// independent of the MFD. kMinimumH2Complementary: the solution minimising the H2 norms
+  /// of the complementary sensitivities at the plant input and output
+  /// (SelectComplementaryFreeParameters; needs BezoutProblem::A, B, C), independent of the MFD.
+  /// docs/design.md has the measured robustness of each.
+  enum class FreeParameters { kMinimumNormEquilibrated, kMinimumNormTheta, kMinimumH2, kMinimumH2Complementary };
   FreeParameters free_parameters = FreeParameters::kMinimumNormEquilibrated;
   std::string Validate() const;
 };
@@ -90,6 +96,9 @@ struct BezoutSolveSummary {
   /// ||W_m K_0^-1 (I - Z_c / r_q)||_2^2 + ||W_m K_0^-1 Z_d / r_q||_2^2 of the chosen solution
   /// (the cost kMinimumH2 minimises; NaN when a Gramian failed).
   double h2_cost = 0.0;
+  /// ||T_i||_2^2 + ||T_o||_2^2 of the chosen solution (the cost kMinimumH2Complementary
+  /// minimises; NaN without the state space or when a Gramian failed).
+  double h2_complementary_cost = 0.0;
   double solve_time_s = 0.0;
   std::string BriefReport() const;
 };
@@ -140,6 +149,15 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
 /// no columns X is kept and `cost` is its value.
 bool SelectH2FreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd& K_0, const Eigen::MatrixXd& N,
                             Eigen::MatrixXd* X, double* cost, std::string* message);
+
+/// The solution of eq. 23 with the smallest ||T_i||_2^2 + ||T_o||_2^2, the complementary
+/// sensitivities at the plant input and output (robust stability against multiplicative
+/// uncertainty there): T_i = (I - G) + G Z_c / r_q with G = W_p^-1 W_m K_0^-1, T_o =
+/// W_m K_0^-1 Z_d / r_q, both affine in Theta (docs/design.md). Same arguments as
+/// SelectH2FreeParameters; needs problem.A, B, C (a realisation of Z_p R_p^-1).
+bool SelectComplementaryFreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd& K_0,
+                                       const Eigen::MatrixXd& N, Eigen::MatrixXd* X, double* cost,
+                                       std::string* message);
 
 // ---- Independent verification: the closed loop as a state-space model ----------------------
 

@@ -140,6 +140,7 @@ const char* FreeParameterChoiceName(BezoutSolveOptions::FreeParameters choice) {
   switch (choice) {
     case BezoutSolveOptions::FreeParameters::kMinimumNormTheta: return "min_norm_theta";
     case BezoutSolveOptions::FreeParameters::kMinimumH2: return "min_h2";
+    case BezoutSolveOptions::FreeParameters::kMinimumH2Complementary: return "min_h2_complementary";
     case BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated: break;
   }
   return "min_norm_equilibrated";
@@ -240,6 +241,9 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
   problem.Z_p = mfd.Zp.coefficients();
   problem.R_p = mfd.Rp.coefficients();
   problem.column_degrees = mfd.controllability_indices;
+  problem.A = plant.A;
+  problem.B = plant.B;
+  problem.C = plant.C;
   problem.nu = o.nu > 0 ? o.nu : std::max(1, mfd.observability_index);
   problem.r_q = PolynomialFromRoots(FirstPoles(o.filter_poles, problem.nu - 1, "design.bezout.filter_poles"));
   for (int i = 0; i < m; ++i) {
@@ -266,6 +270,7 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
                            {"free_parameters", s.free_parameters},
                            {"free_parameter_choice", FreeParameterChoiceName(o.solve.free_parameters)},
                            {"h2_cost", s.h2_cost},
+                           {"h2_complementary_cost", s.h2_complementary_cost},
                            {"unique", s.unique},
                            {"condition_estimate", s.condition_estimate},
                            {"system_residual", s.system_residual},
@@ -414,10 +419,13 @@ DesignOptions ReadDesignOptions(const ConfigNode& node, const linearize::LinearM
     o.precompensate = b.Get<bool>("precompensate", true);
     o.solve.rank_tolerance = b.GetInRange("rank_tolerance", o.solve.rank_tolerance, 1e-16, 1e-3, "relative");
     const std::string choice =
-        b.GetChoice("free_parameters", {"min_norm_equilibrated", "min_norm_theta", "min_h2"}, "min_norm_equilibrated");
+        b.GetChoice("free_parameters", {"min_norm_equilibrated", "min_norm_theta", "min_h2", "min_h2_complementary"},
+                    "min_norm_equilibrated");
     o.solve.free_parameters = choice == "min_norm_theta" ? BezoutSolveOptions::FreeParameters::kMinimumNormTheta
                               : choice == "min_h2"       ? BezoutSolveOptions::FreeParameters::kMinimumH2
-                                                         : BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated;
+                              : choice == "min_h2_complementary"
+                                  ? BezoutSolveOptions::FreeParameters::kMinimumH2Complementary
+                                  : BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated;
     o.max_pole_error = b.GetInRange("max_pole_error", o.max_pole_error, 0.0, 1.0, "relative");
     o.max_model_match_error = b.GetInRange("max_model_match_error", o.max_model_match_error, 0.0, 1.0, "relative");
   }

@@ -75,15 +75,16 @@ TEST(DesignCli, BezoutHoverPlacesThePoles) {
   std::filesystem::remove_all(out);
 }
 
-// The hover Bezout system has free parameters (40 per right-hand side). The minimum-norm Theta
-// and the minimum-H2 choice are the same whichever MFD construction is used (every right
+// The hover Bezout system has free parameters (40 of 225 unknowns). The minimum-norm Theta
+// and the two H2 choices are the same whichever MFD construction is used (every right
 // coprime MFD of the plant gives the same solution set); the default, minimum norm of the
-// equilibrated unknowns, is not. Measured: 4.9e-8, 4.6e-8 and 1.19 relative; H2 costs 6987
-// (min_h2) < 1.70e4 (default) < 2.80e5 (min_norm_theta).
+// equilibrated unknowns, is not. Measured: 4.9e-8, 4.6e-8 (min_h2), 2.8e-8 (min_h2_complementary)
+// and 1.19 relative; H2 costs 6987 (min_h2) < 1.70e4 (default) < 2.80e5 (min_norm_theta);
+// complementary costs 223 < 270 (min_h2) < 517 (default) < 6.6e4.
 TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
   const std::string out = MakeTempDir("design_free_parameters");
   const std::string base = ReadText(SourcePath("examples/design_bezout_hover.yaml"));
-  std::map<std::string, double> h2_cost;
+  std::map<std::string, double> h2_cost, complementary_cost;
   auto design = [&](const std::string& construction, const std::string& choice) {
     std::string config = base;
     config.replace(config.find("\nmfd:\n"), 6, "\nmfd:\n  construction: " + construction + "\n");
@@ -96,6 +97,7 @@ TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
     const nlohmann::json report = ReadReport(folder);
     EXPECT_EQ(report["bezout"]["free_parameter_choice"], choice);
     h2_cost[construction + "_" + choice] = report["bezout"]["h2_cost"].get<double>();
+    complementary_cost[construction + "_" + choice] = report["bezout"]["h2_complementary_cost"].get<double>();
     const GainFile gains = LoadGainFile(folder + "/gains_bezout_hover.json");
     std::vector<Eigen::MatrixXd> theta;
     for (const GainMatrix& matrix : gains.points.at(0).matrices)
@@ -115,6 +117,9 @@ TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
   ASSERT_EQ(theta_orthogonal.size(), 9u);  // C_1..C_4, D_0..D_4 at nu = 5
   EXPECT_LT(relative_difference(theta_orthogonal, design("structure_theorem", "min_norm_theta")), 1e-6);
   EXPECT_LT(relative_difference(design("orthogonal", "min_h2"), design("structure_theorem", "min_h2")), 1e-6);
+  EXPECT_LT(relative_difference(design("orthogonal", "min_h2_complementary"),
+                                design("structure_theorem", "min_h2_complementary")),
+            1e-6);
   EXPECT_GT(relative_difference(design("orthogonal", "min_norm_equilibrated"),
                                 design("structure_theorem", "min_norm_equilibrated")),
             1e-2);
@@ -122,6 +127,8 @@ TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
   for (const char* other : {"orthogonal_min_norm_theta", "orthogonal_min_norm_equilibrated",
                             "structure_theorem_min_norm_equilibrated"})
     EXPECT_LT(h2_cost["orthogonal_min_h2"], h2_cost[other]) << other;
+  for (const char* other : {"orthogonal_min_norm_theta", "orthogonal_min_norm_equilibrated", "orthogonal_min_h2"})
+    EXPECT_LT(complementary_cost["orthogonal_min_h2_complementary"], complementary_cost[other]) << other;
   std::filesystem::remove_all(out);
 }
 
