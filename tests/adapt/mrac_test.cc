@@ -15,10 +15,11 @@
 #include "heli_model/model_factory.h"
 #include "sim/closed_loop.h"
 #include "sim/metrics.h"
+#include "tests/support/allocation_counter.h"
 
 namespace heliadapt::adapt {
 namespace testing {
-long AllocationCount();
+using heliadapt::testing::AllocationCount;  // tests/support/allocation_counter.h
 }  // namespace testing
 
 namespace {

@@ -11,6 +11,7 @@
 #include "sim/commands.h"
 #include "sim/trace.h"
 #include "tests/adapt/linear_plant.h"
+#include "tests/support/allocation_counter.h"
 
 namespace heliadapt::adapt::testing {
 
@@ -39,7 +40,6 @@ sim::CommandSet SquareWaveCommands(double duration_s);
 /// t1 is not counted).
 double ErrorRms(const sim::TraceTable& trace, const std::string& a, const std::string& b, double t0, double t1);
 
-/// Number of global operator new calls so far in this process (allocation_counter.cc).
-long AllocationCount();
+using heliadapt::testing::AllocationCount;  // tests/support/allocation_counter.h
 
 }  // namespace heliadapt::adapt::testing

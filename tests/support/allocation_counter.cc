@@ -1,8 +1,10 @@
-// Counting replacement of the global allocation functions, for the tests that check that
-// Update() does not allocate. Alone in its file so that no inlined allocation meets it.
+// Counting replacement of the global allocation functions (tests/support/allocation_counter.h).
+// Alone in its file so that no inlined allocation meets it.
 #include <atomic>
 #include <cstdlib>
 #include <new>
+
+#include "tests/support/allocation_counter.h"
 
 namespace {
 std::atomic<long> allocations{0};
@@ -16,6 +18,6 @@ void* operator new(std::size_t size) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-namespace heliadapt::adapt::testing {
+namespace heliadapt::testing {
 long AllocationCount() { return allocations.load(std::memory_order_relaxed); }
-}  // namespace heliadapt::adapt::testing
+}  // namespace heliadapt::testing
