@@ -189,6 +189,10 @@ Helicopter::Helicopter(HelicopterParams params, ParameterSource source, Helicopt
   k_.inertia_det = P.Ixx * P.Izz - P.Ixz * P.Ixz;
   k_.newton_steps = static_cast<int>(P.inflow_newton_steps);
   k_.stall_half_power = static_cast<int>(P.stall_sharpness) / 2;
+  for (int n = 2 * k_.stall_half_power, count = 0; n >= 2 && n % 2 == 0; n /= 2) {
+    ++count;
+    if (n == 2) k_.stall_root_sqrts = count;
+  }
 
   states_ = MakeStates(options_.servos);
   inputs_ = SignalLayout({{"U_rcyc", "rad", "roll cyclic (right positive)"},

@@ -201,6 +201,9 @@ struct HelicopterConstants {
   double inertia_det = 0;      ///< Ixx Izz - Ixz^2, kg^2 m^4
   int newton_steps = 0;
   int stall_half_power = 0;    ///< stall_sharpness / 2
+  /// log2(stall_sharpness) when it is a power of two (the 1/n-th root is then that many
+  /// square roots, cheaper than pow and the same to round-off), else -1.
+  int stall_root_sqrts = -1;
 };
 }  // namespace detail
 
@@ -326,6 +329,13 @@ auto Helicopter::SolveRotor(const detail::RotorConstants& rotor, const T& omega_
     const T ratio = step / step_max;
     step = step / sqrt(T(1.0) + ratio * ratio);
     v = v + step;
+    // On double, stop once a step is below 1e-10 of v: Newton converges quadratically, so the
+    // remaining error is of order 1e-20 and further steps only change v's last bit (measured
+    // against the fixed count in heli_model's tests). Jets keep the fixed count, so the
+    // derivative iterates converge with the value. Most evaluations stop after 2-3 steps of 6.
+    if constexpr (std::is_same_v<T, double>) {
+      if (std::abs(step) <= 1e-10 * (std::abs(v) + 1e-3)) break;
+    }
   }
   RotorSolution<T> out{k * (w_b - v), v, T(0.0)};
   // Induced power T (v_i - w_r) divided by Omega without dividing: k / Omega is a constant.
@@ -352,6 +362,12 @@ T Helicopter::SurfaceForce(const T& a, const T& b, double K_aa, double K_ab, dou
   T ratio_power = ratio * ratio;  // (L / L_max)^n, n = 2 * stall_half_power
   const T ratio2 = ratio_power;
   for (int i = 1; i < k_.stall_half_power; ++i) ratio_power = ratio_power * ratio2;
+  if (k_.stall_root_sqrts >= 0) {
+    using std::sqrt;
+    T root = T(1.0) + ratio_power;
+    for (int i = 0; i < k_.stall_root_sqrts; ++i) root = sqrt(root);
+    return linear / root;
+  }
   return linear / pow(T(1.0) + ratio_power, 1.0 / (2.0 * k_.stall_half_power));
 }
 
