@@ -255,7 +255,11 @@ ScenarioSetup ReadScenarioSetup(const ConfigNode& config, const std::string& onl
     noise.assign(context.measured.size(), 0.0);
     for (const auto& [name, sigma] : setup.scenario.noise_std) {
       const int index = context.measured.Find(name);
-      if (index < 0) throw config.Child("simulation").Child("noise").Child("std").Error(name, "not a measured signal");
+      if (index < 0) {
+        std::string known;
+        for (const auto& signal : context.measured.Names()) known += (known.empty() ? "" : ", ") + signal;
+        throw config.Child("simulation").Child("noise").Child("std").Error(name, "not a measured signal (measured: " + known + ")");
+      }
       noise[index] = sigma;
     }
   }

@@ -227,6 +227,32 @@ TEST(ScenarioCli, Task3WithoutTheServoLeadDiverges) {
   fs::remove_all(out);
 }
 
+// Task 3 with gyro-grade measurement noise: the servo lead's high-frequency gain (110) turns it
+// into large cyclic demands. Measured: tracking as without noise (w bias after the stop 0.043 vs
+// 0.732 m/s), control effort 0.535 against 0.017 without noise, cyclic demands +-0.95 rad.
+TEST(ScenarioCli, Task3SensorNoiseIsAmplifiedByTheServoLead) {
+  const std::string out = MakeTempDir("e2e_task3_noise");
+  const CliResult r =
+      RunCli({"compare", "--config", SourcePath("examples/task3_vertical_steps_20pct_noise.yaml"), "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto report = Report(out + "/compare.json");
+  const auto& adaptive = report["controllers"]["adaptive"];
+  const auto& fixed = report["controllers"]["fixed_pp"];
+  EXPECT_LT(adaptive["phases"][1]["metrics"]["w"]["steady_state_error"].get<double>(),
+            0.2 * fixed["phases"][1]["metrics"]["w"]["steady_state_error"].get<double>());
+  EXPECT_GT(adaptive["control_effort"].get<double>(), 10 * 0.017);
+  // Noise on a signal the controllers do not measure is bad input naming what they do measure.
+  std::string config = ReadText(SourcePath("examples/task3_vertical_steps_20pct_noise.yaml"));
+  config.replace(config.find("p: 0.003"), 8, "phi: 0.001");
+  const std::string path = out + "/task3_bad_noise.yaml";
+  WriteText(path, config);
+  const CliResult bad = RunCli({"compare", "--config", path, "--out", out + "/bad"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("simulation.noise.std.phi"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("measured: e0, e1, e2, e3, u, v, w, p, q, r"), std::string::npos) << bad.err;
+  fs::remove_all(out);
+}
+
 TEST(ScenarioCli, Task4MeasuresThePositionErrorPerCycle) {
   const std::string out = MakeTempDir("e2e_task4");
   const CliResult r = RunCli({"compare", "--config", SourcePath("examples/task4_turn_20pct.yaml"), "--out", out});
