@@ -320,7 +320,6 @@ bool SelectH2FreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd&
   return true;
 }
 
-
 // The choice minimising ||T_i||_2^2 + ||T_o||_2^2, the complementary sensitivities at the plant
 // input and output (robust stability against multiplicative input and output uncertainty).
 // With eq. 23 (docs/design.md):

@@ -373,22 +373,23 @@ DesignOptions ReadDesignOptions(const ConfigNode& node, const linearize::LinearM
     auto& o = options.dynamic_inversion;
     o.tracked_outputs = ReadOutputNames(di.Child("tracked_outputs"), model.outputs);
     o.poles = ReadPerOutputPoles(di.Child("poles"), o.tracked_outputs);
+    // Keys of a per-output map: the index of the tracked output they name.
+    auto tracked_index = [&o](const ConfigNode& map, const std::string& key) {
+      const auto it = std::find(o.tracked_outputs.begin(), o.tracked_outputs.end(), key);
+      if (it == o.tracked_outputs.end()) throw map.Error(key, "not a tracked output");
+      return static_cast<std::size_t>(it - o.tracked_outputs.begin());
+    };
     if (const auto degrees = di.OptionalChild("relative_degrees")) {
       o.relative_degrees.assign(o.tracked_outputs.size(), 0);
-      for (const auto& key : degrees->Keys()) {
-        const auto it = std::find(o.tracked_outputs.begin(), o.tracked_outputs.end(), key);
-        if (it == o.tracked_outputs.end()) throw degrees->Error(key, "not a tracked output");
-        o.relative_degrees[static_cast<std::size_t>(it - o.tracked_outputs.begin())] =
+      for (const auto& key : degrees->Keys())
+        o.relative_degrees[tracked_index(*degrees, key)] =
             static_cast<int>(degrees->GetInRange(key, 1, 20, "a relative degree 1..20"));
-      }
     }
     if (const auto loops = di.OptionalChild("outer_loops")) {
       o.inner_outputs.assign(o.tracked_outputs.size(), "");
       o.outer_poles.assign(o.tracked_outputs.size(), Eigen::VectorXcd());
       for (const auto& key : loops->Keys()) {
-        const auto it = std::find(o.tracked_outputs.begin(), o.tracked_outputs.end(), key);
-        if (it == o.tracked_outputs.end()) throw loops->Error(key, "not a tracked output");
-        const auto index = static_cast<std::size_t>(it - o.tracked_outputs.begin());
+        const std::size_t index = tracked_index(*loops, key);
         const ConfigNode loop = loops->Child(key);
         o.inner_outputs[index] = loop.Get<std::string>("through");
         if (model.outputs.Find(o.inner_outputs[index]) < 0)

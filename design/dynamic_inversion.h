@@ -20,10 +20,11 @@
 //   nu_i = c_0 (r_z - z_i) - sum_{k=1}^{rho_z - 1} c_k C_z A^k x,   (rho_z inner poles)
 // and the inner command is a PI on the outer error,
 //   r_z = k_p (r_i - y_i) + k_i eta_i,   eta_i = int (r_i - y_i),
-// with k_p, k_i placing the two outer poles p1, p2 on the one-state approximation
-// y_dot = a y + b z (a = C_y A C_y^T / |C_y|^2, b = C_y A C_z^T / |C_z|^2: both outputs are
-// states or combinations of states): k_p = (a - p1 - p2) / b, k_i = p1 p2 / b. The exact
-// closed loop is then checked, not assumed (poles reported, unstable refused). The gain file
+// with k_p, k_i placing the two outer poles p1, p2 on the slow model y_dot = a y + b r_z of
+// the inner closed loop (outer loops open) by singular perturbation: every state but y and
+// eta_i is taken as quasi-steady, a = A_ss - A_sf A_ff^-1 A_fs, b = B_s - A_sf A_ff^-1 B_f in
+// coordinates whose first one is y = C_y x; then k_p = (a - p1 - p2) / b, k_i = p1 p2 / b. The
+// exact closed loop is checked, not assumed (poles reported, unstable refused). The gain file
 // keeps the form above (eta still integrates r_i - y_i).
 
 #include <string>
@@ -67,7 +68,8 @@ struct DynamicInversionSummary {
 struct DynamicInversionDesign {
   std::vector<int> relative_degrees;  ///< of the inverted rows (the inner output's for an outer loop)
   /// Per tracked output with an outer loop: the PI gains k_p (inner unit per outer unit) and
-  /// k_i (per s), and the approximation's a (1/s), b; zeros elsewhere.
+  /// k_i (per s), and the slow model's a (1/s) and b (outer unit / s per inner unit); zeros
+  /// elsewhere.
   Eigen::VectorXd outer_kp, outer_ki, outer_a, outer_b;
   Eigen::MatrixXd C_t;  ///< p_t x n
   Eigen::MatrixXd K_x;  ///< m x n
