@@ -79,25 +79,36 @@ TEST(DynamicInversion, WrongPoleCountNamesTheRelativeDegree) {
   EXPECT_NE(design.summary.message.find("relative degree 2"), std::string::npos);
 }
 
+// x = [y, z] with y_dot = a y + b z, z_dot = u; outputs y (tracked) and z (inner), both states.
+// Options: y through z, one inner pole, the outer poles p1, p2.
+linearize::LinearModel OuterLoopPlant(double a, double b) {
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << a, b, 0, 0;
+  B << 0, 1;
+  linearize::LinearModel model = Plant(A, B, Eigen::MatrixXd::Identity(2, 2).topRows(1));
+  model.C = Eigen::MatrixXd::Identity(2, 2);
+  model.D = Eigen::MatrixXd::Zero(2, 1);
+  model.outputs = SignalLayout({{"y", "m/s", ""}, {"z", "rad", ""}});
+  return model;
+}
+
+DynamicInversionOptions OuterLoopOptions(double inner_pole, double p1, double p2) {
+  DynamicInversionOptions options;
+  options.tracked_outputs = {"y"};
+  options.poles = {Eigen::VectorXcd::Constant(1, inner_pole)};
+  options.inner_outputs = {"z"};
+  options.outer_poles = {Eigen::Vector2cd(p1, p2)};
+  return options;
+}
+
 // Outer loop by hand: y_dot = a y + b z, z_dot = u (x = [y, z]); z inverted with one pole
 // -c0, y through z by a PI with poles p1, p2. The inner loop has unit DC gain, so the singular
 // perturbation gives a and b exactly, k_p = (a - p1 - p2) / b, k_i = p1 p2 / b, and the law
 // u = c0 (k_p (r - y) + k_i eta - z): K_x = [-c0 k_p, -c0], K_i = c0 k_i, K_r = c0 k_p.
 TEST(DynamicInversion, OuterLoopThroughAnInnerOutputMatchesHandGains) {
   const double a = -0.1, b = -9.8, c0 = 1.0e4, p1 = -0.5, p2 = -0.8;
-  Eigen::MatrixXd A(2, 2), B(2, 1), C(2, 2);
-  A << a, b, 0, 0;
-  B << 0, 1;
-  C.setIdentity();
-  linearize::LinearModel model = Plant(A, B, C.topRows(1));
-  model.C = C;
-  model.D = Eigen::MatrixXd::Zero(2, 1);
-  model.outputs = SignalLayout({{"y", "m/s", ""}, {"z", "rad", ""}});
-  DynamicInversionOptions options;
-  options.tracked_outputs = {"y"};
-  options.poles = {Eigen::VectorXcd::Constant(1, -c0)};
-  options.inner_outputs = {"z"};
-  options.outer_poles = {Eigen::Vector2cd(p1, p2)};
+  const linearize::LinearModel model = OuterLoopPlant(a, b);
+  const DynamicInversionOptions options = OuterLoopOptions(-c0, p1, p2);
   const DynamicInversionDesign design = DesignDynamicInversion(model, options);
   ASSERT_TRUE(design.summary.ok) << design.summary.message;
   const double kp = (a - p1 - p2) / b, ki = p1 * p2 / b;
@@ -120,19 +131,8 @@ TEST(DynamicInversion, OuterLoopThroughAnInnerOutputMatchesHandGains) {
 }
 
 TEST(DynamicInversion, OuterLoopNeedsTheInnerOutputToMoveTheOuter) {
-  Eigen::MatrixXd A(2, 2), B(2, 1), C(2, 2);
-  A << -0.1, 0, 0, 0;  // z does not reach y
-  B << 0, 1;
-  C.setIdentity();
-  linearize::LinearModel model = Plant(A, B, C.topRows(1));
-  model.C = C;
-  model.D = Eigen::MatrixXd::Zero(2, 1);
-  model.outputs = SignalLayout({{"y", "m/s", ""}, {"z", "rad", ""}});
-  DynamicInversionOptions options;
-  options.tracked_outputs = {"y"};
-  options.poles = {Eigen::VectorXcd::Constant(1, -5.0)};
-  options.inner_outputs = {"z"};
-  options.outer_poles = {Eigen::Vector2cd(-0.5, -0.8)};
+  const linearize::LinearModel model = OuterLoopPlant(-0.1, 0.0);  // z does not reach y
+  const DynamicInversionOptions options = OuterLoopOptions(-5.0, -0.5, -0.8);
   const DynamicInversionDesign design = DesignDynamicInversion(model, options);
   EXPECT_FALSE(design.summary.ok);
   EXPECT_EQ(design.summary.termination, "inner_output_does_not_drive_outer");
