@@ -426,6 +426,122 @@ bool SelectComplementaryFreeParameters(const BezoutProblem& problem, const Eigen
   return true;
 }
 
+// The state-space route of eq. 23 (bezout.h). Row (c, k) of X is c_c A^k W^-1 with W = r_q(A):
+// it satisfies X A - F X = G C for the companion filters (rows k < q - 1: X_k A = X_(k+1);
+// row q - 1: X_(q-1) A + sum_k a_k X_k = c_c r_q(A) W^-1 = c_c), so one LU of W replaces a
+// general Sylvester solver.
+bool StateSpaceBezoutSolutions(const BezoutProblem& problem, const Eigen::MatrixXd& K_0, double rank_tolerance,
+                               Eigen::MatrixXd* X_p, Eigen::MatrixXd* N_theta, int* rank, double* condition,
+                               std::string* message) {
+  const Eigen::MatrixXd& A = problem.A;
+  const Eigen::MatrixXd& B = problem.B;
+  const Eigen::MatrixXd& C = problem.C;
+  const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols()), q = problem.nu - 1;
+  HELIADAPT_CHECK(n > 0 && A.cols() == n && B.rows() == n && C.rows() == m && C.cols() == n,
+                  "the state-space formulation needs BezoutProblem::A (n x n), B (n x m), C (m x n)");
+  const Eigen::VectorXd& a = problem.r_q;  // a[q] = 1
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+
+  // L and N = [c_i r_m,i(A)] (Horner).
+  Eigen::MatrixXd L(m, m), Nx(m, n);
+  for (int i = 0; i < m; ++i) {
+    const Eigen::VectorXd& r = problem.r_m[i];
+    const int rho = PolynomialDegree(r);
+    Eigen::RowVectorXd row = C.row(i);
+    for (int k = 0; k + 1 < rho; ++k) row = row * A;
+    L.row(i) = row * B;
+    Eigen::RowVectorXd horner = C.row(i) * r[rho];
+    for (int k = rho - 1; k >= 0; --k) horner = horner * A + r[k] * C.row(i);
+    Nx.row(i) = horner;
+  }
+  const double k0l_error = (K_0 * L - Eigen::MatrixXd::Identity(m, m)).norm() / std::sqrt(static_cast<double>(m));
+  if (!(k0l_error < 1e-8)) {
+    *message = "K_0 L differs from I by " + std::to_string(k0l_error) +
+               " (L = [c_i A^(rho_i - 1) B]): K_0 is not the state-space K_p^-1";
+    return false;
+  }
+
+  Eigen::MatrixXd W = q > 0 ? Eigen::MatrixXd(a[q] * I) : I;
+  for (int k = q - 1; k >= 0; --k) W = W * A + a[k] * I;
+  const Eigen::FullPivLU<Eigen::MatrixXd> w_lu(W.transpose());
+  if (q > 0 && w_lu.rank() < n) {
+    *message = "r_q(A) is singular: a filter pole (root of r_q) is an eigenvalue of the plant";
+    return false;
+  }
+  // Phi = [X; C], rows (c, k) at c q + k, then C's m rows.
+  const int unknowns = m * q + m;
+  Eigen::MatrixXd Phi(unknowns, n);
+  for (int c = 0; c < m; ++c) {
+    if (q == 0) break;
+    // c W^-1 from W^T y = c^T; since W^-1 and A commute, c A^k W^-1 = (c W^-1) A^k.
+    Eigen::RowVectorXd row = w_lu.solve(Eigen::VectorXd(C.row(c).transpose())).transpose();
+    for (int k = 0; k < q; ++k) {
+      Phi.row(c * q + k) = row;
+      row = row * A;
+    }
+  }
+  Phi.bottomRows(m) = C;
+
+  // Each row i of [Dt D_q] solves Phi^T z_i = -(K_0 N)_i^T. Equilibrate the unknowns (rows of
+  // Phi span powers of A), minimum norm in the scaled unknowns.
+  Eigen::VectorXd scale(unknowns);
+  for (int r = 0; r < unknowns; ++r) scale[r] = Phi.row(r).norm() > 0.0 ? 1.0 / Phi.row(r).norm() : 1.0;
+  const Eigen::MatrixXd PhiT_scaled = (scale.asDiagonal() * Phi).transpose();  // n x unknowns
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(PhiT_scaled);
+  cod.setThreshold(rank_tolerance);
+  const Eigen::MatrixXd rhs = -(K_0 * Nx).transpose();  // n x m
+  const Eigen::MatrixXd Z = scale.asDiagonal() * cod.solve(rhs);  // unknowns x m
+  *rank = static_cast<int>(cod.rank());
+  {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(PhiT_scaled);
+    const Eigen::VectorXd sv = svd.singularValues();
+    *condition = sv.size() ? sv[0] / std::max(sv[sv.size() - 1], 1e-300) : 0.0;
+  }
+  const Eigen::Index nullity = unknowns - cod.rank();
+  Eigen::MatrixXd Nz(unknowns, nullity);
+  if (nullity > 0) {
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(PhiT_scaled.transpose());
+    const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(unknowns, unknowns);
+    Nz = scale.asDiagonal() * Q.rightCols(nullity);
+  }
+
+  // z (one column per output row i of Theta, or per null direction) -> Theta^T column in
+  // SolveBezout's order [C_1 .. C_q, D_0 .. D_q], block b at rows b m .. b m + m - 1.
+  const Eigen::MatrixXd XB = Phi.topRows(m * q) * B;  // m q x m
+  const auto to_theta = [&](const Eigen::VectorXd& z) {
+    Eigen::VectorXd theta = Eigen::VectorXd::Zero(m * (2 * q + 1));
+    const Eigen::VectorXd dq = z.tail(m);
+    // Markov parameters M_j = Dt F^(j-1) X B (1 x m per row), F applied by channel block.
+    std::vector<Eigen::RowVectorXd> markov;
+    Eigen::MatrixXd Y = XB;
+    for (int j = 1; j <= q; ++j) {
+      markov.push_back(z.head(m * q).transpose() * Y);
+      Eigen::MatrixXd FY(m * q, m);
+      for (int c = 0; c < m; ++c) {
+        for (int k = 0; k + 1 < q; ++k) FY.row(c * q + k) = Y.row(c * q + k + 1);
+        Eigen::RowVectorXd last = Eigen::RowVectorXd::Zero(m);
+        for (int k = 0; k < q; ++k) last -= a[k] * Y.row(c * q + k);
+        FY.row(c * q + q - 1) = last;
+      }
+      Y = FY;
+    }
+    for (int k = 0; k < q; ++k) {  // C_(k+1) row = sum_(j=1)^(q-k) a_(k+j) M_j
+      Eigen::RowVectorXd numerator = Eigen::RowVectorXd::Zero(m);
+      for (int j = 1; j <= q - k; ++j) numerator += a[k + j] * markov[j - 1];
+      theta.segment(k * m, m) = numerator.transpose();
+    }
+    for (int j = 0; j < q; ++j)  // D_j = Dt_j + a_j D_q; Dt_j's column c is z[c q + j]
+      for (int c = 0; c < m; ++c) theta[(q + j) * m + c] = z[c * q + j] + a[j] * dq[c];
+    theta.segment(2 * q * m, m) = dq;
+    return theta;
+  };
+  X_p->resize(m * (2 * q + 1), m);
+  for (int i = 0; i < m; ++i) X_p->col(i) = to_theta(Z.col(i));
+  N_theta->resize(m * (2 * q + 1), nullity);
+  for (Eigen::Index f = 0; f < nullity; ++f) N_theta->col(f) = to_theta(Nz.col(f));
+  return true;
+}
+
 BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOptions& options) {
   const auto start = Clock::now();
   HELIADAPT_CHECK(options.Validate().empty(), options.Validate());
@@ -599,13 +715,31 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
     if (cod.rank() != rank) {
       summary.message = "dense rank " + std::to_string(cod.rank()) + " differs from SPQR's rank " + std::to_string(rank);
     }
-    const Eigen::Index nullity = cols - cod.rank();
-    if (nullity > 0 && options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
+    Eigen::Index nullity = cols - cod.rank();
+    Eigen::MatrixXd N(cols, 0);
+    const bool state_space = options.formulation == BezoutSolveOptions::Formulation::kStateSpace;
+    if (state_space) {
+      // The same solution set from A, B, C; the minimum equilibrated norm (the default choice)
+      // is then taken over it with M's column scaling, so both formulations pick the same
+      // controller when both are accurate.
+      std::string problem_ss;
+      if (!StateSpaceBezoutSolutions(problem, solution.controller.K_0, options.rank_tolerance, &X, &N,
+                                     &summary.state_space_rank, &summary.state_space_condition, &problem_ss))
+        return Fail(solution, "inconsistent", problem_ss, start);
+      nullity = N.cols();
+      if (nullity > 0 && options.free_parameters == BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
+        const Eigen::VectorXd inverse_scale = col_scale.cwiseInverse();
+        const Eigen::MatrixXd scaled_N = inverse_scale.asDiagonal() * N;
+        X -= N * scaled_N.completeOrthogonalDecomposition().solve(inverse_scale.asDiagonal() * X);
+      }
+    } else if (nullity > 0 && options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
       // Null space of the equilibrated M from a QR of its transpose (the trailing columns of
       // Q), mapped to Theta's coordinates, N = D_c N_y: every solution is X + N Z.
       const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(dense.transpose());
       const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(cols, cols);
-      const Eigen::MatrixXd N = col_scale.asDiagonal() * Q.rightCols(nullity);
+      N = col_scale.asDiagonal() * Q.rightCols(nullity);
+    }
+    if (nullity > 0 && options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
       if (options.free_parameters == BezoutSolveOptions::FreeParameters::kMinimumNormTheta) {
         X -= N * N.colPivHouseholderQr().solve(X);  // the point of X + N Z nearest 0
       } else {

@@ -75,6 +75,12 @@ struct BezoutSolveOptions {
   /// docs/design.md has the measured robustness of each.
   enum class FreeParameters { kMinimumNormEquilibrated, kMinimumNormTheta, kMinimumH2, kMinimumH2Complementary };
   FreeParameters free_parameters = FreeParameters::kMinimumNormEquilibrated;
+  /// How the solution set of eq. 23 is computed. kPolynomial (the default): coefficient
+  /// matching on the MFD, M Theta^T = F above. kStateSpace: the same identity written on
+  /// BezoutProblem::A, B, C without the MFD (StateSpaceBezoutSolutions); the MFD is still used
+  /// for K_p, the residual of eq. 23 and the equilibration of kMinimumNormEquilibrated.
+  enum class Formulation { kPolynomial, kStateSpace };
+  Formulation formulation = Formulation::kPolynomial;
   std::string Validate() const;
 };
 
@@ -90,6 +96,10 @@ struct BezoutSolveSummary {
   bool unique = false;
   bool consistent = false;
   double condition_estimate = 0.0;  ///< max |R_ii| / min |R_ii| of SPQR's R (an estimate)
+  /// kStateSpace only: rank and 2-norm condition number of the row-equilibrated [X; C]
+  /// (StateSpaceBezoutSolutions); 0 with kPolynomial.
+  int state_space_rank = 0;
+  double state_space_condition = 0.0;
   double system_residual = 0.0;     ///< ||M X - F||_F / (||M||_F ||X||_F + ||F||_F)
   double bezout_residual = 0.0;     ///< eq. 23 as polynomials, relative (see docs/design.md)
   double leading_cancellation = 0.0;  ///< largest dropped leading coefficient, relative
@@ -158,6 +168,26 @@ bool SelectH2FreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd&
 bool SelectComplementaryFreeParameters(const BezoutProblem& problem, const Eigen::MatrixXd& K_0,
                                        const Eigen::MatrixXd& N, Eigen::MatrixXd* X, double* cost,
                                        std::string* message);
+
+/// The solutions of eq. 23 from the plant's state space, y = C (sI - A)^-1 B u (n states,
+/// m inputs and outputs, no direct term), without the MFD. Eq. 23 divided by r_q and
+/// multiplied by R_p^-1 reads: the controller's feedback terms map u to u - K_0 W_m^-1 y, i.e.
+///   e = sum_i C_i [s^(i-1)/r_q] u + sum_j D_j [s^j/r_q] y + K_0 N x  vanishes for every u,
+/// where N = [c_i r_m,i(A)] (m x n) and K_0 = L^-1, L = [c_i A^(rho_i-1) B]. With the filter
+/// states xi_y (channel c, power k: [s^k/r_q] y_c) and X (m q x n) solving X A - F X = G C
+/// (F, G: the filters' companion realisation; row (c, k) of X is c_c A^k r_q(A)^-1), the
+/// error splits into parts with the poles of A and of F, each of which must vanish:
+///   [Dt D_q] [X; C] = -K_0 N                 (m x m nu unknowns, n equations per row)
+///   Z_c = numerator of Dt (sI - F)^-1 X B    (C_1 .. C_q from the Markov parameters)
+/// with Dt_j = D_j - a_j D_q (a: r_q's coefficients). So the unknowns are m nu per row
+/// instead of m (2 nu - 1), and [X; C] is the only matrix factorised. Needs r_q's roots
+/// distinct from A's eigenvalues. Outputs: X_p (m (2 nu - 1) x m, Theta^T in SolveBezout's
+/// row order, the minimum-norm solution of the row-equilibrated system) and N_theta (m (2 nu -
+/// 1) x f, every solution is X_p + N_theta Z). Returns false with `message` when r_q(A) is
+/// singular or K_0 L != I.
+bool StateSpaceBezoutSolutions(const BezoutProblem& problem, const Eigen::MatrixXd& K_0, double rank_tolerance,
+                               Eigen::MatrixXd* X_p, Eigen::MatrixXd* N_theta, int* rank, double* condition,
+                               std::string* message);
 
 // ---- Independent verification: the closed loop as a state-space model ----------------------
 

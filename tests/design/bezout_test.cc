@@ -135,6 +135,80 @@ TEST(Bezout, UnderdeterminedGivesMinimumNormAndCorrectLoop) {
   EXPECT_LT(check.model_match_error, 1e-10);
 }
 
+// The state-space formulation on the plant of SisoMatchesHandSolution, by hand: L = c A B = 1,
+// N = c (A^2 + 3 A + 2 I) = [2 2], X = c (A + 5 I)^-1 = [1/5 -1/20]; [dt dq] [X; c] = -N gives
+// dt = 40, dq = -10, so D_1 = -10, D_0 = dt + 5 dq = -10 and C_1 = X B dt = -2: the same
+// controller from A, B, C without the MFD.
+TEST(Bezout, StateSpaceFormulationMatchesHandSolution) {
+  BezoutProblem problem;
+  problem.Z_p = {Scalar(1.0)};
+  problem.R_p = {Scalar(0.0), Scalar(1.0), Scalar(1.0)};
+  problem.nu = 2;
+  problem.r_q = Eigen::Vector2d(5.0, 1.0);
+  problem.r_m = {Eigen::Vector3d(2.0, 3.0, 1.0)};
+  problem.A.resize(2, 2);
+  problem.A << 0, 1, 0, -1;
+  problem.B = Eigen::Vector2d(0, 1);
+  problem.C = Eigen::RowVector2d(1, 0);
+  BezoutSolveOptions options;
+  options.formulation = BezoutSolveOptions::Formulation::kStateSpace;
+  const BezoutSolution solution = SolveBezout(problem, options);
+  ASSERT_TRUE(solution.summary.ok) << solution.summary.message;
+  EXPECT_EQ(solution.summary.state_space_rank, 2);
+  EXPECT_GT(solution.summary.state_space_condition, 1.0);
+  EXPECT_NEAR(solution.controller.C[0](0, 0), -2.0, 1e-12);
+  EXPECT_NEAR(solution.controller.D[0](0, 0), -10.0, 1e-12);
+  EXPECT_NEAR(solution.controller.D[1](0, 0), -10.0, 1e-12);
+  EXPECT_LT(solution.summary.bezout_residual, 1e-14);
+
+  // A filter pole on a plant pole (r_q = s + 1, plant pole -1) leaves r_q(A) singular.
+  problem.r_q = Eigen::Vector2d(1.0, 1.0);
+  const BezoutSolution singular = SolveBezout(problem, options);
+  EXPECT_FALSE(singular.summary.ok);
+  EXPECT_EQ(singular.summary.termination, "inconsistent");
+  EXPECT_NE(singular.summary.message.find("r_q(A) is singular"), std::string::npos) << singular.summary.message;
+}
+
+// With free parameters the state-space route spans the same solution set as M (the underdetermined
+// plant above) and, with the same equilibration, selects the same controller for each choice.
+TEST(Bezout, StateSpaceFormulationSpansTheSameSolutions) {
+  BezoutProblem problem;
+  Eigen::MatrixXd Z0 = Eigen::MatrixXd::Zero(2, 2), R0 = Z0, R1 = Z0, R2 = Z0;
+  Z0 << 2, 0, 0, 1;
+  R0 << 1, 0, 0, 0;
+  R1 << 1, 0, 0, 2;
+  R2 << 0, 0, 0, 1;
+  problem.Z_p = {Z0};
+  problem.R_p = {R0, R1, R2};
+  problem.nu = 2;
+  problem.r_q = Eigen::Vector2d(4.0, 1.0);
+  problem.r_m = {Eigen::Vector2d(3.0, 1.0), PolynomialFromRoots(Eigen::Vector2cd(-1.5, -2.5))};
+  problem.A = Eigen::MatrixXd::Zero(3, 3);
+  problem.A(0, 0) = -1;
+  problem.A(1, 2) = 1;
+  problem.A(2, 2) = -2;
+  problem.B = Eigen::MatrixXd::Zero(3, 2);
+  problem.B(0, 0) = 2;
+  problem.B(2, 1) = 1;
+  problem.C = Eigen::MatrixXd::Zero(2, 3);
+  problem.C(0, 0) = 1;
+  problem.C(1, 1) = 1;
+  using Choice = BezoutSolveOptions::FreeParameters;
+  for (Choice choice : {Choice::kMinimumNormEquilibrated, Choice::kMinimumNormTheta, Choice::kMinimumH2,
+                        Choice::kMinimumH2Complementary}) {
+    SCOPED_TRACE(static_cast<int>(choice));
+    BezoutSolveOptions polynomial, state_space;
+    polynomial.free_parameters = state_space.free_parameters = choice;
+    state_space.formulation = BezoutSolveOptions::Formulation::kStateSpace;
+    const BezoutSolution a = SolveBezout(problem, polynomial), b = SolveBezout(problem, state_space);
+    ASSERT_TRUE(a.summary.ok) << a.summary.message;
+    ASSERT_TRUE(b.summary.ok) << b.summary.message;
+    EXPECT_EQ(b.summary.state_space_rank, 3);  // n equations, m nu = 4 unknowns per row
+    EXPECT_LT(b.summary.bezout_residual, 1e-13);
+    EXPECT_MATRIX_NEAR(b.controller.Theta(), a.controller.Theta(), 1e-10, 1e-10);
+  }
+}
+
 // A reference model of relative degree 2 for a relative-degree-1 plant: R_m W_p is improper,
 // the design cannot be done and says so.
 TEST(Bezout, WrongReferenceDegreeIsInconsistent) {
