@@ -269,6 +269,11 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
                            {"rank_augmented", s.rank_augmented},
                            {"free_parameters", s.free_parameters},
                            {"free_parameter_choice", FreeParameterChoiceName(o.solve.free_parameters)},
+                           {"formulation", o.solve.formulation == BezoutSolveOptions::Formulation::kStateSpace
+                                               ? "state_space"
+                                               : "polynomial"},
+                           {"state_space_rank", s.state_space_rank},
+                           {"state_space_condition", s.state_space_condition},
                            {"h2_cost", s.h2_cost},
                            {"h2_complementary_cost", s.h2_complementary_cost},
                            {"unique", s.unique},
@@ -427,6 +432,9 @@ DesignOptions ReadDesignOptions(const ConfigNode& node, const linearize::LinearM
                               : choice == "min_h2_complementary"
                                   ? BezoutSolveOptions::FreeParameters::kMinimumH2Complementary
                                   : BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated;
+    o.solve.formulation = b.GetChoice("formulation", {"polynomial", "state_space"}, "polynomial") == "state_space"
+                              ? BezoutSolveOptions::Formulation::kStateSpace
+                              : BezoutSolveOptions::Formulation::kPolynomial;
     o.max_pole_error = b.GetInRange("max_pole_error", o.max_pole_error, 0.0, 1.0, "relative");
     o.max_model_match_error = b.GetInRange("max_model_match_error", o.max_model_match_error, 0.0, 1.0, "relative");
   }

@@ -22,6 +22,36 @@ nlohmann::json ReadReport(const std::string& folder) {
   return nlohmann::json::parse(ReadText(folder + "/design.json"));
 }
 
+// Writes `config` to FOLDER/config.yaml, runs `heliadapt design` on it (exit 0 expected) and
+// returns design.json.
+nlohmann::json DesignInFolder(const std::string& config, const std::string& folder) {
+  std::filesystem::create_directories(folder);
+  WriteText(folder + "/config.yaml", config);
+  const auto result = RunCli({"design", "--config", folder + "/config.yaml", "--out", folder});
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  return ReadReport(folder);
+}
+
+// The C_i and D_j matrices of a Bezout gain file's first point.
+std::vector<Eigen::MatrixXd> ThetaMatrices(const std::string& gain_file) {
+  const GainFile gains = LoadGainFile(gain_file);
+  std::vector<Eigen::MatrixXd> theta;
+  for (const GainMatrix& matrix : gains.points.at(0).matrices)
+    if (matrix.name[0] == 'C' || matrix.name[0] == 'D') theta.push_back(matrix.values);
+  return theta;
+}
+
+// max |a - b| over all matrices, relative to max |a|.
+double RelativeDifference(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double difference = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+    difference = std::max(difference, (a[k] - b[k]).cwiseAbs().maxCoeff());
+    scale = std::max(scale, a[k].cwiseAbs().maxCoeff());
+  }
+  return difference / scale;
+}
+
 // Hover (the forward-flight example currently stops in linearize's Jacobian check).
 TEST(DesignCli, LqHoverWritesGainsAndResiduals) {
   const std::string out = MakeTempDir("design_lq");
@@ -90,37 +120,20 @@ TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
     config.replace(config.find("\nmfd:\n"), 6, "\nmfd:\n  construction: " + construction + "\n");
     config.replace(config.find("\n  bezout:\n"), 11, "\n  bezout:\n    free_parameters: " + choice + "\n");
     const std::string folder = out + "/" + construction + "_" + choice;
-    std::filesystem::create_directories(folder);
-    WriteText(folder + "/config.yaml", config);
-    const auto result = RunCli({"design", "--config", folder + "/config.yaml", "--out", folder});
-    EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
-    const nlohmann::json report = ReadReport(folder);
+    const nlohmann::json report = DesignInFolder(config, folder);
     EXPECT_EQ(report["bezout"]["free_parameter_choice"], choice);
     h2_cost[construction + "_" + choice] = report["bezout"]["h2_cost"].get<double>();
     complementary_cost[construction + "_" + choice] = report["bezout"]["h2_complementary_cost"].get<double>();
-    const GainFile gains = LoadGainFile(folder + "/gains_bezout_hover.json");
-    std::vector<Eigen::MatrixXd> theta;
-    for (const GainMatrix& matrix : gains.points.at(0).matrices)
-      if (matrix.name[0] == 'C' || matrix.name[0] == 'D') theta.push_back(matrix.values);
-    return theta;
-  };
-  auto relative_difference = [](const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b) {
-    EXPECT_EQ(a.size(), b.size());
-    double difference = 0.0, scale = 0.0;
-    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
-      difference = std::max(difference, (a[k] - b[k]).cwiseAbs().maxCoeff());
-      scale = std::max(scale, a[k].cwiseAbs().maxCoeff());
-    }
-    return difference / scale;
+    return ThetaMatrices(folder + "/gains_bezout_hover.json");
   };
   const auto theta_orthogonal = design("orthogonal", "min_norm_theta");
   ASSERT_EQ(theta_orthogonal.size(), 9u);  // C_1..C_4, D_0..D_4 at nu = 5
-  EXPECT_LT(relative_difference(theta_orthogonal, design("structure_theorem", "min_norm_theta")), 1e-6);
-  EXPECT_LT(relative_difference(design("orthogonal", "min_h2"), design("structure_theorem", "min_h2")), 1e-6);
-  EXPECT_LT(relative_difference(design("orthogonal", "min_h2_complementary"),
+  EXPECT_LT(RelativeDifference(theta_orthogonal, design("structure_theorem", "min_norm_theta")), 1e-6);
+  EXPECT_LT(RelativeDifference(design("orthogonal", "min_h2"), design("structure_theorem", "min_h2")), 1e-6);
+  EXPECT_LT(RelativeDifference(design("orthogonal", "min_h2_complementary"),
                                 design("structure_theorem", "min_h2_complementary")),
             1e-6);
-  EXPECT_GT(relative_difference(design("orthogonal", "min_norm_equilibrated"),
+  EXPECT_GT(RelativeDifference(design("orthogonal", "min_norm_equilibrated"),
                                 design("structure_theorem", "min_norm_equilibrated")),
             1e-2);
   EXPECT_NEAR(h2_cost["orthogonal_min_h2"], h2_cost["structure_theorem_min_h2"], 1e-6 * h2_cost["orthogonal_min_h2"]);
@@ -129,6 +142,40 @@ TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
     EXPECT_LT(h2_cost["orthogonal_min_h2"], h2_cost[other]) << other;
   for (const char* other : {"orthogonal_min_norm_theta", "orthogonal_min_norm_equilibrated", "orthogonal_min_h2"})
     EXPECT_LT(complementary_cost["orthogonal_min_h2_complementary"], complementary_cost[other]) << other;
+  std::filesystem::remove_all(out);
+}
+
+// The state-space formulation of eq. 23 (no MFD) against the polynomial one (coefficients of
+// the MFD), default free-parameter choice: the same controllers on the three servo-free
+// examples (measured 2e-9 .. 4e-9 relative) and on task 3 with the servos in the design (unique,
+// |C_2| ~ 1.2e8: measured 2e-8), so that controller's size is the exact solution's, not a
+// numerical artefact of the coefficient solve.
+TEST(DesignCli, StateSpaceFormulationGivesTheSameControllers) {
+  const std::string out = MakeTempDir("design_formulation");
+  for (const std::string name : {"design_bezout_hover", "design_bezout_task3", "design_bezout_task4",
+                                 "design_bezout_task3_servos"}) {
+    SCOPED_TRACE(name);
+    const std::string base = ReadText(SourcePath("examples/" + name + ".yaml"));
+    const std::string gain_file = "/gains_" + name.substr(std::string("design_").size()) + ".json";
+    std::map<std::string, std::vector<Eigen::MatrixXd>> theta;
+    for (const std::string formulation : {"polynomial", "state_space"}) {
+      std::string config = base;
+      const std::size_t at = config.find("\n    formulation: state_space");
+      if (at != std::string::npos) config.erase(at, std::string("\n    formulation: state_space").size());
+      config.replace(config.find("\n  bezout:\n"), 11, "\n  bezout:\n    formulation: " + formulation + "\n");
+      const std::string folder = out + "/" + name + "_" + formulation;
+      const nlohmann::json report = DesignInFolder(config, folder);
+      EXPECT_EQ(report["bezout"]["formulation"], formulation);
+      EXPECT_LT(report["bezout_residual"].get<double>(), 1e-10);
+      if (formulation == "state_space") EXPECT_GT(report["bezout"]["state_space_rank"].get<int>(), 0);
+      theta[formulation] = ThetaMatrices(folder + gain_file);
+    }
+    EXPECT_LT(RelativeDifference(theta["polynomial"], theta["state_space"]), 1e-6);
+    if (name == "design_bezout_task3_servos") {
+      ASSERT_EQ(theta["state_space"].size(), 11u);  // C_1..C_5, D_0..D_5 at nu = 6
+      EXPECT_GT(theta["state_space"][1].cwiseAbs().maxCoeff(), 1e7);  // C_2: the exact solution is this large
+    }
+  }
   std::filesystem::remove_all(out);
 }
 

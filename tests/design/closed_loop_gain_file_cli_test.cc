@@ -183,5 +183,20 @@ TEST(DesignClosedLoop, Task4GainFilesTrackHpOnTheLinearModel) {
   ExpectTracks(RunStep("examples/design_bezout_task4.yaml", "gains_bezout_task4.json", 1, 0.01, 8.0), 0.01);
 }
 
+// Task 3 with the servos in the design (examples/design_bezout_task3_servos.yaml): the exact
+// solution (|C_2| ~ 1.2e8) follows W_m only when sampled very fast. Measured, step 0.01 in
+// z_pitch over 4 s: at 100 kHz max |z - z_m| 5.9e-4 (6 % of the step), at 10 kHz 0.067
+// (6.7 steps) and at 1 kHz 484 (diverging): a controller no flight computer can run, which is
+// why the task-3 scenario flies the servo-free design with a servo lead.
+TEST(DesignClosedLoop, Task3ServoDesignNeedsAHundredKilohertz) {
+  const char* example = "examples/design_bezout_task3_servos.yaml";
+  const char* gains = "gains_bezout_task3_servos.json";
+  const StepResult fast = RunStep(example, gains, 1, 0.01, 4.0, 1e-5);
+  ASSERT_TRUE(fast.finite);
+  EXPECT_LT(fast.max_tracking_error, 0.1 * 0.01);
+  const StepResult flight_rate = RunStep(example, gains, 1, 0.01, 4.0, 1e-3);
+  EXPECT_TRUE(!flight_rate.finite || flight_rate.max_tracking_error > 0.01);
+}
+
 }  // namespace
 }  // namespace heliadapt::design
