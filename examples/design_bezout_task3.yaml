@@ -3,8 +3,9 @@
 # U_col) and 4 outputs; the postcompensator uses measured outputs only (a1, b1, a1_fb, b1_fb and
 # lambda_f are not measured).
 # DEVIATION from the paper: servos: false. With the servo dynamics (24 states, relative degree 4)
-# the coefficient solve of eq. 43 is too ill-conditioned (closed loop misses W_m by 7; see
-# docs/design.md, "Tasks 3 and 4"); this design is on the rigid-body + flapping model.
+# the exact design has |Theta| ~ 1e8 and follows W_m only at a 100 kHz controller rate
+# (examples/design_bezout_task3_servos.yaml, docs/design.md "Tasks 3 and 4"); this design is
+# on the rigid-body + flapping model.
 # Throttle 0.7, not 0.6: at 0.6 the +20 % mass plant has no 7.5 ft/s climb trim (w_dot residual
 # 6.7e-3 m/s^2, engine power short), so the uncertainty box could not be checked.
 # Model case (method.md step 4): interactor of T W_p not diagonal (column relative degrees

@@ -4,8 +4,8 @@
 # the augmented adaptive pole placement against the fixed pole placement of the same structure.
 # The simulated plant is the full model with the servos (and their rate limits); the design
 # model leaves them out and the controllers compensate them with a servo lead.
-# DEVIATIONS from the paper: the Bezout design is made without the servo dynamics (with them it
-# is too ill-conditioned on our model, docs/design.md "Tasks 3 and 4"), hence the servo lead;
+# DEVIATIONS from the paper: the Bezout design is made without the servo dynamics (with them the
+# exact design needs a 100 kHz controller, docs/design.md "Tasks 3 and 4"), hence the servo lead;
 # nu = 5 (160 parameters) instead of the paper's nu = 3 (96): our linear model has 16 states,
 # and m nu >= n.
 # Run: heliadapt compare --config examples/task3_vertical_steps_20pct.yaml --out out/task3
