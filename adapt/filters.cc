@@ -43,15 +43,18 @@ void ZohStateSpace::Discretize(double dt_s) {
   dt_s_ = dt_s;
 }
 
+// The products below are a few rows by a few columns: lazyProduct evaluates them coefficient
+// by coefficient instead of through Eigen's blocked GEMV/GEMM kernels, whose dispatch costs
+// more than the arithmetic at these sizes (callgrind, bench_sim: see docs/scenarios.md).
 void ZohStateSpace::Output(const Eigen::VectorXd& u, Eigen::VectorXd* y) const {
-  y->noalias() = C_ * x_;
-  y->noalias() += D_ * u;
+  y->noalias() = C_.lazyProduct(x_);
+  y->noalias() += D_.lazyProduct(u);
 }
 
 void ZohStateSpace::Advance(const Eigen::VectorXd& u) {
   if (x_.size() == 0) return;
-  scratch_.noalias() = Phi_ * x_;
-  scratch_.noalias() += Gamma_ * u;
+  scratch_.noalias() = Phi_.lazyProduct(x_);
+  scratch_.noalias() += Gamma_.lazyProduct(u);
   x_.swap(scratch_);
 }
 
@@ -146,12 +149,20 @@ void RegressorFilterBank::Output(const Eigen::VectorXd& y, Eigen::Ref<Eigen::Vec
 
 void RegressorFilterBank::Advance(const Eigen::VectorXd& u, const Eigen::VectorXd& y) {
   if (q_ == 0) return;
-  scratch_.noalias() = Phi_ * xi_u_;
-  scratch_.noalias() += Gamma_ * u.transpose();
-  xi_u_.swap(scratch_);
-  scratch_.noalias() = Phi_ * xi_y_;
-  scratch_.noalias() += Gamma_ * y.transpose();
-  xi_y_.swap(scratch_);
+  // xi <- Phi xi + Gamma signal^T per channel column, as plain loops: q <= 5 and m <= 5, where
+  // even a lazy Eigen product spends more on setup than on its 2 q (q + 1) m multiply-adds.
+  const auto advance = [this](const Eigen::VectorXd& signal, Eigen::MatrixXd* xi) {
+    for (int c = 0; c < m_; ++c) {
+      for (int k = 0; k < q_; ++k) {
+        double sum = Gamma_(k, 0) * signal[c];
+        for (int l = 0; l < q_; ++l) sum += Phi_(k, l) * (*xi)(l, c);
+        scratch_(k, c) = sum;
+      }
+    }
+    xi->swap(scratch_);
+  };
+  advance(u, &xi_u_);
+  advance(y, &xi_y_);
 }
 
 LyapunovSolution SolveLyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q) {

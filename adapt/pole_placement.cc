@@ -89,6 +89,8 @@ PolePlacementController::PolePlacementController(PolePlacementGains gains, PoleP
   theta_0_.rightCols(2 * m_ * nu_) = gains_.Theta();
   theta_ = theta_0_;
   theta_dot_ = Eigen::MatrixXd::Zero(m_, regressor_size_);
+  scaled_regressor_ = Eigen::VectorXd::Zero(regressor_size_);
+  sigma_toward_zero_ = options_.sigma_toward == "zero";
   column_gains_ = options_.column_gains.size() ? options_.column_gains : Eigen::VectorXd::Ones(regressor_size_);
   column_gains_[0] *= options_.trim_estimate_gain;
 
@@ -171,9 +173,9 @@ void PolePlacementController::Update(double t_s, double dt_s, const Eigen::Vecto
 
   // Deviations and the reference model (eqs. 7, 13, 32, 36).
   y_p_ = y - y0_;
-  z_p_.noalias() = T_ * y_p_;
+  z_p_.noalias() = T_.lazyProduct(y_p_);  // small products: see adapt/filters.cc
   pe_ = command - z0_;  // pe_ as scratch
-  r_m_.noalias() = G_ * pe_;
+  r_m_.noalias() = G_.lazyProduct(pe_);
   reference_.Output(r_m_, &z_m_);
   e1_ = z_p_ - z_m_;
 
@@ -198,12 +200,15 @@ void PolePlacementController::Update(double t_s, double dt_s, const Eigen::Vecto
 
   // Eq. 40: Theta_bar_dot = -gamma P e_1 zeta^T / (1 + mu |zeta|^2) - sigma (Theta_bar - ref).
   if (adapt_now) {
-    pe_.noalias() = P_ * e1_;
-    theta_dot_.noalias() = pe_ * zeta.transpose();
-    theta_dot_ *= -options_.adaptation_gain / (1.0 + options_.normalization * zeta.squaredNorm());
-    theta_dot_.array().rowwise() *= column_gains_.transpose().array();
+    pe_.noalias() = P_.lazyProduct(e1_);
+    // The column gains folded into the regressor first, then one outer product and the sigma
+    // term: Eigen's rowwise broadcast and a separate scaling pass cost more than the update
+    // itself at 100-250 entries (measured with callgrind on bench_sim).
+    const double scale = -options_.adaptation_gain / (1.0 + options_.normalization * zeta.squaredNorm());
+    scaled_regressor_ = scale * column_gains_.cwiseProduct(zeta);
+    theta_dot_.noalias() = pe_.lazyProduct(scaled_regressor_.transpose());
     if (options_.sigma > 0.0) {
-      if (options_.sigma_toward == "zero") {
+      if (sigma_toward_zero_) {
         theta_dot_ -= options_.sigma * theta_;
       } else {
         theta_dot_ -= options_.sigma * (theta_ - theta_0_);
@@ -215,8 +220,8 @@ void PolePlacementController::Update(double t_s, double dt_s, const Eigen::Vecto
   }
 
   // Control (eqs. 34 / 37), then the precompensator and the absolute input (eqs. 29-30).
-  v_.noalias() = theta_ * omega_;
-  if (degree_two && adapt_now) v_.noalias() += theta_dot_ * zeta_;
+  v_.noalias() = theta_.lazyProduct(omega_);
+  if (degree_two && adapt_now) v_.noalias() += theta_dot_.lazyProduct(zeta_);
   precompensator_.Output(v_, &wc_out_);
   *u = u0_;
   for (int i = 0; i < m_; ++i) (*u)[input_indices_[i]] += wc_out_[i];
