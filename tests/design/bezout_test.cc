@@ -49,10 +49,9 @@ TEST(Bezout, SisoMatchesHandSolution) {
   EXPECT_LT(check.model_match_error, 1e-10);
 }
 
-// Diagonal 2x2 plant diag(2/(s + 1), 1/(s (s + 2))): n = 3, mu = (1, 2), nu = 2 so m nu = 4 > n:
-// one free parameter per channel; the solution must be the minimum-norm one (dense
-// pseudo-inverse of the same equations) and still place the poles.
-TEST(Bezout, UnderdeterminedGivesMinimumNormAndCorrectLoop) {
+// Diagonal 2x2 plant diag(2/(s + 1), 1/(s (s + 2))) as an MFD and as a state space: n = 3,
+// mu = (1, 2), nu = 2 so m nu = 4 > n: one free parameter per channel.
+BezoutProblem UnderdeterminedProblem() {
   BezoutProblem problem;
   Eigen::MatrixXd Z0 = Eigen::MatrixXd::Zero(2, 2), R0 = Z0, R1 = Z0, R2 = Z0;
   Z0 << 2, 0, 0, 1;
@@ -64,6 +63,24 @@ TEST(Bezout, UnderdeterminedGivesMinimumNormAndCorrectLoop) {
   problem.nu = 2;
   problem.r_q = Eigen::Vector2d(4.0, 1.0);
   problem.r_m = {Eigen::Vector2d(3.0, 1.0), PolynomialFromRoots(Eigen::Vector2cd(-1.5, -2.5))};
+  problem.A = Eigen::MatrixXd::Zero(3, 3);
+  problem.A(0, 0) = -1;
+  problem.A(1, 2) = 1;
+  problem.A(2, 2) = -2;
+  problem.B = Eigen::MatrixXd::Zero(3, 2);
+  problem.B(0, 0) = 2;
+  problem.B(2, 1) = 1;
+  problem.C = Eigen::MatrixXd::Zero(2, 3);
+  problem.C(0, 0) = 1;
+  problem.C(1, 1) = 1;
+  return problem;
+}
+
+// The underdetermined plant above: the solution must be the minimum-norm one (dense
+// pseudo-inverse of the same equations) and still place the poles.
+TEST(Bezout, UnderdeterminedGivesMinimumNormAndCorrectLoop) {
+  const BezoutProblem problem = UnderdeterminedProblem();
+  const Eigen::MatrixXd& Z0 = problem.Z_p[0];
   const BezoutSolution solution = SolveBezout(problem);
   ASSERT_TRUE(solution.summary.ok) << solution.summary.message;
   EXPECT_FALSE(solution.summary.unique);
@@ -114,16 +131,9 @@ TEST(Bezout, UnderdeterminedGivesMinimumNormAndCorrectLoop) {
   EXPECT_MATRIX_NEAR(X, X_ref, 1e-11, 1e-11);
 
   linearize::LinearModel plant;
-  plant.A = Eigen::MatrixXd::Zero(3, 3);
-  plant.A(0, 0) = -1;
-  plant.A(1, 2) = 1;
-  plant.A(2, 2) = -2;
-  plant.B = Eigen::MatrixXd::Zero(3, 2);
-  plant.B(0, 0) = 2;
-  plant.B(2, 1) = 1;
-  plant.C = Eigen::MatrixXd::Zero(2, 3);
-  plant.C(0, 0) = 1;
-  plant.C(1, 1) = 1;
+  plant.A = problem.A;
+  plant.B = problem.B;
+  plant.C = problem.C;
   plant.D = Eigen::MatrixXd::Zero(2, 2);
   const OutputStructure structure = AnalyseOutputs(plant.A, plant.B, plant.C);
   ASSERT_TRUE(structure.ok);
@@ -169,30 +179,9 @@ TEST(Bezout, StateSpaceFormulationMatchesHandSolution) {
   EXPECT_NE(singular.summary.message.find("r_q(A) is singular"), std::string::npos) << singular.summary.message;
 }
 
-// With free parameters the state-space route spans the same solution set as M (the underdetermined
-// plant above) and, with the same equilibration, selects the same controller for each choice.
+// With free parameters the state-space route spans the same solution set as M (UnderdeterminedProblem) and, with the same equilibration, selects the same controller for each choice.
 TEST(Bezout, StateSpaceFormulationSpansTheSameSolutions) {
-  BezoutProblem problem;
-  Eigen::MatrixXd Z0 = Eigen::MatrixXd::Zero(2, 2), R0 = Z0, R1 = Z0, R2 = Z0;
-  Z0 << 2, 0, 0, 1;
-  R0 << 1, 0, 0, 0;
-  R1 << 1, 0, 0, 2;
-  R2 << 0, 0, 0, 1;
-  problem.Z_p = {Z0};
-  problem.R_p = {R0, R1, R2};
-  problem.nu = 2;
-  problem.r_q = Eigen::Vector2d(4.0, 1.0);
-  problem.r_m = {Eigen::Vector2d(3.0, 1.0), PolynomialFromRoots(Eigen::Vector2cd(-1.5, -2.5))};
-  problem.A = Eigen::MatrixXd::Zero(3, 3);
-  problem.A(0, 0) = -1;
-  problem.A(1, 2) = 1;
-  problem.A(2, 2) = -2;
-  problem.B = Eigen::MatrixXd::Zero(3, 2);
-  problem.B(0, 0) = 2;
-  problem.B(2, 1) = 1;
-  problem.C = Eigen::MatrixXd::Zero(2, 3);
-  problem.C(0, 0) = 1;
-  problem.C(1, 1) = 1;
+  const BezoutProblem problem = UnderdeterminedProblem();
   using Choice = BezoutSolveOptions::FreeParameters;
   for (Choice choice : {Choice::kMinimumNormEquilibrated, Choice::kMinimumNormTheta, Choice::kMinimumH2,
                         Choice::kMinimumH2Complementary}) {
