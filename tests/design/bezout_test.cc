@@ -13,16 +13,26 @@ namespace {
 
 Eigen::MatrixXd Scalar(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
 
-// Plant 1/(s (s + 1)): Z_p = 1, R_p = s^2 + s, nu = 2 (m nu = n: unique), r_q = s + 5,
-// W_m = 1/(s^2 + 3 s + 2). By hand: (s + 5 - c1)(s^2 + s) - (d0 + d1 s) = (s + 5)(s^2 + 3s + 2)
-// gives c1 = -2, d1 = -10, d0 = -10.
-TEST(Bezout, SisoMatchesHandSolution) {
+// Plant 1/(s (s + 1)): Z_p = 1, R_p = s^2 + s (and its companion-form state space), nu = 2
+// (m nu = n: unique), r_q = s + 5, W_m = 1/(s^2 + 3 s + 2).
+BezoutProblem SisoProblem() {
   BezoutProblem problem;
   problem.Z_p = {Scalar(1.0)};
   problem.R_p = {Scalar(0.0), Scalar(1.0), Scalar(1.0)};
   problem.nu = 2;
   problem.r_q = Eigen::Vector2d(5.0, 1.0);
   problem.r_m = {Eigen::Vector3d(2.0, 3.0, 1.0)};
+  problem.A.resize(2, 2);
+  problem.A << 0, 1, 0, -1;
+  problem.B = Eigen::Vector2d(0, 1);
+  problem.C = Eigen::RowVector2d(1, 0);
+  return problem;
+}
+
+// SisoProblem by hand: (s + 5 - c1)(s^2 + s) - (d0 + d1 s) = (s + 5)(s^2 + 3s + 2) gives
+// c1 = -2, d1 = -10, d0 = -10.
+TEST(Bezout, SisoMatchesHandSolution) {
+  const BezoutProblem problem = SisoProblem();
   const BezoutSolution solution = SolveBezout(problem);
   ASSERT_TRUE(solution.summary.ok) << solution.summary.message;
   EXPECT_TRUE(solution.summary.unique);
@@ -38,10 +48,9 @@ TEST(Bezout, SisoMatchesHandSolution) {
   EXPECT_LT(solution.summary.bezout_residual, 1e-14);
 
   linearize::LinearModel plant;  // 1/(s(s+1)) in companion form
-  plant.A.resize(2, 2);
-  plant.A << 0, 1, 0, -1;
-  plant.B = Eigen::Vector2d(0, 1);
-  plant.C = Eigen::RowVector2d(1, 0);
+  plant.A = problem.A;
+  plant.B = problem.B;
+  plant.C = problem.C;
   plant.D = Eigen::MatrixXd::Zero(1, 1);
   const BezoutVerification check = VerifyBezout(plant, solution.controller, problem.r_m, Eigen::VectorXcd(0));
   EXPECT_EQ(check.requested.poles.size(), 4);  // n + 2 m q
@@ -145,21 +154,12 @@ TEST(Bezout, UnderdeterminedGivesMinimumNormAndCorrectLoop) {
   EXPECT_LT(check.model_match_error, 1e-10);
 }
 
-// The state-space formulation on the plant of SisoMatchesHandSolution, by hand: L = c A B = 1,
+// The state-space formulation on SisoProblem, by hand: L = c A B = 1,
 // N = c (A^2 + 3 A + 2 I) = [2 2], X = c (A + 5 I)^-1 = [1/5 -1/20]; [dt dq] [X; c] = -N gives
 // dt = 40, dq = -10, so D_1 = -10, D_0 = dt + 5 dq = -10 and C_1 = X B dt = -2: the same
 // controller from A, B, C without the MFD.
 TEST(Bezout, StateSpaceFormulationMatchesHandSolution) {
-  BezoutProblem problem;
-  problem.Z_p = {Scalar(1.0)};
-  problem.R_p = {Scalar(0.0), Scalar(1.0), Scalar(1.0)};
-  problem.nu = 2;
-  problem.r_q = Eigen::Vector2d(5.0, 1.0);
-  problem.r_m = {Eigen::Vector3d(2.0, 3.0, 1.0)};
-  problem.A.resize(2, 2);
-  problem.A << 0, 1, 0, -1;
-  problem.B = Eigen::Vector2d(0, 1);
-  problem.C = Eigen::RowVector2d(1, 0);
+  BezoutProblem problem = SisoProblem();
   BezoutSolveOptions options;
   options.formulation = BezoutSolveOptions::Formulation::kStateSpace;
   const BezoutSolution solution = SolveBezout(problem, options);
