@@ -149,7 +149,7 @@ void RegressorFilterBank::Output(const Eigen::VectorXd& y, Eigen::Ref<Eigen::Vec
 
 void RegressorFilterBank::Advance(const Eigen::VectorXd& u, const Eigen::VectorXd& y) {
   if (q_ == 0) return;
-  // xi <- Phi xi + Gamma signal^T per channel column, as plain loops: q <= 5 and m <= 5, where
+  // xi <- Phi xi + Gamma signal^T per channel column, as plain loops: q and m are a few, where
   // even a lazy Eigen product spends more on setup than on its 2 q (q + 1) m multiply-adds.
   const auto advance = [this](const Eigen::VectorXd& signal, Eigen::MatrixXd* xi) {
     for (int c = 0; c < m_; ++c) {

@@ -126,7 +126,7 @@ class PolePlacementController : public Controller {
   LyapunovSolution gamma_;
   Eigen::MatrixXd P_, theta_0_, theta_, theta_dot_;
   Eigen::VectorXd scaled_regressor_;  ///< scratch: the column gains times zeta, scaled (eq. 40)
-  bool sigma_toward_zero_ = false;
+  bool sigma_toward_zero_ = false;  ///< options_.sigma_toward == "zero", compared once
   Eigen::VectorXd column_gains_;
   Eigen::VectorXd signs_;  ///< S of eq. 42 (see high_frequency_gain_signs)
   double w_a_phi_ = 0.0, w_a_gamma_ = 0.0, period_s_ = 0.0;
