@@ -2,7 +2,7 @@
 # and the servo dynamics in the design (22 states + 2 of W_c, relative degree 4 in every row of
 # T W_p W_c). nu = 6 (observability index 6, m nu = 24 = n: a unique solution).
 # Solved by the state-space formulation of eq. 23 (design.bezout.formulation); the polynomial
-# one gives the same controller to 2e-8 (tests/design/cli_test.cc). The solution is exact but
+# one gives the same controller to 1.9e-8 (tests/design/cli_test.cc). The solution is exact but
 # not flyable: |C_2| ~ 1.2e8, K_0 ~ 4.5e-6, and the loop follows W_m only when sampled at
 # 100 kHz (tests/design/closed_loop_gain_file_cli_test.cc; docs/design.md "With the servo
 # dynamics"). The task-3 scenario therefore flies the servo-free design with a servo lead.

@@ -147,9 +147,9 @@ TEST(DesignCli, FreeParameterChoicesAndTheMfdConstruction) {
 
 // The state-space formulation of eq. 23 (no MFD) against the polynomial one (coefficients of
 // the MFD), default free-parameter choice: the same controllers on the three servo-free
-// examples (measured 2e-9 .. 4e-9 relative) and on task 3 with the servos in the design (unique,
-// |C_2| ~ 1.2e8: measured 2e-8), so that controller's size is the exact solution's, not a
-// numerical artefact of the coefficient solve.
+// examples (largest difference relative to the largest entry, measured 2.6e-10 .. 6.6e-10) and
+// on task 3 with the servos in the design (unique, |C_2| ~ 1.2e8: measured 1.9e-8), so that
+// controller's size is the exact solution's, not a numerical artefact of the coefficient solve.
 TEST(DesignCli, StateSpaceFormulationGivesTheSameControllers) {
   const std::string out = MakeTempDir("design_formulation");
   for (const std::string name : {"design_bezout_hover", "design_bezout_task3", "design_bezout_task4",
