@@ -711,7 +711,6 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
     for (const auto& e : entries) dense(e.row(), e.col()) += e.value();
     Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(dense);
     cod.setThreshold(options.rank_tolerance);
-    X = col_scale.asDiagonal() * cod.solve(rhs);
     if (cod.rank() != rank) {
       summary.message = "dense rank " + std::to_string(cod.rank()) + " differs from SPQR's rank " + std::to_string(rank);
     }
@@ -732,12 +731,15 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
         const Eigen::MatrixXd scaled_N = inverse_scale.asDiagonal() * N;
         X -= N * scaled_N.completeOrthogonalDecomposition().solve(inverse_scale.asDiagonal() * X);
       }
-    } else if (nullity > 0 && options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
-      // Null space of the equilibrated M from a QR of its transpose (the trailing columns of
-      // Q), mapped to Theta's coordinates, N = D_c N_y: every solution is X + N Z.
-      const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(dense.transpose());
-      const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(cols, cols);
-      N = col_scale.asDiagonal() * Q.rightCols(nullity);
+    } else {
+      X = col_scale.asDiagonal() * cod.solve(rhs);
+      if (nullity > 0 && options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
+        // Null space of the equilibrated M from a QR of its transpose (the trailing columns of
+        // Q), mapped to Theta's coordinates, N = D_c N_y: every solution is X + N Z.
+        const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(dense.transpose());
+        const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(cols, cols);
+        N = col_scale.asDiagonal() * Q.rightCols(nullity);
+      }
     }
     if (nullity > 0 && options.free_parameters != BezoutSolveOptions::FreeParameters::kMinimumNormEquilibrated) {
       if (options.free_parameters == BezoutSolveOptions::FreeParameters::kMinimumNormTheta) {
