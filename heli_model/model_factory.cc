@@ -26,13 +26,41 @@ std::unique_ptr<Plant> MakePlant(const std::filesystem::path& parameter_file,
       Quadrotor::FromFile(parameter_file, options.perturbations));
 }
 
+namespace {
+
+// A plant shared by several owners (an immutable inline plant handed out by MakePlant).
+class SharedPlant final : public Plant {
+ public:
+  explicit SharedPlant(std::shared_ptr<const Plant> inner) : inner_(std::move(inner)) {}
+  std::string kind() const override { return inner_->kind(); }
+  const SignalLayout& states() const override { return inner_->states(); }
+  const SignalLayout& inputs() const override { return inner_->inputs(); }
+  const SignalLayout& outputs() const override { return inner_->outputs(); }
+  const std::vector<int>& output_state_indices() const override { return inner_->output_state_indices(); }
+  void Derivatives(const double* x, const double* u, double* xdot) const override { inner_->Derivatives(x, u, xdot); }
+  void Derivatives(const Jet* x, const Jet* u, Jet* xdot) const override { inner_->Derivatives(x, u, xdot); }
+  Eigen::VectorXd NominalState() const override { return inner_->NominalState(); }
+  Eigen::VectorXd NominalInput() const override { return inner_->NominalInput(); }
+  Eigen::VectorXd InputLowerBounds() const override { return inner_->InputLowerBounds(); }
+  Eigen::VectorXd InputUpperBounds() const override { return inner_->InputUpperBounds(); }
+  double Mass(const double* x) const override { return inner_->Mass(x); }
+  nlohmann::json ParametersJson() const override { return inner_->ParametersJson(); }
+  nlohmann::json ProvenanceJson() const override { return inner_->ProvenanceJson(); }
+  const Plant& Unwrapped() const override { return inner_->Unwrapped(); }
+
+ private:
+  std::shared_ptr<const Plant> inner_;
+};
+
+}  // namespace
+
 ModelSpec ReadModelSpec(const ConfigNode& model_node) {
+  ModelSpec spec;
   if (IsLinearPlantConfig(model_node)) {
-    throw model_node.Error("", "a linear plant has no parameter file: this command needs one (parameter "
-                               "perturbations and uncertainty boxes act on parameter files)");
+    spec.inline_plant = MakeLinearPlantFromConfig(model_node);
+    return spec;
   }
   std::string name;
-  ModelSpec spec;
   if (model_node.IsScalar()) {
     name = model_node.As<std::string>();
   } else {
@@ -54,7 +82,14 @@ ModelSpec ReadModelSpec(const ConfigNode& model_node) {
   return spec;
 }
 
-std::unique_ptr<Plant> MakePlant(const ModelSpec& spec) { return MakePlant(spec.file, spec.options); }
+std::unique_ptr<Plant> MakePlant(const ModelSpec& spec) {
+  if (!spec.inline_plant) return MakePlant(spec.file, spec.options);
+  if (!spec.options.perturbations.empty()) {
+    throw InputError("", 0, "perturb." + spec.options.perturbations.front().name,
+                     "a linear plant given inline has no named parameters to perturb");
+  }
+  return std::make_unique<SharedPlant>(spec.inline_plant);
+}
 
 std::unique_ptr<Plant> MakePlantFromConfig(const ConfigNode& model_node) {
   if (IsLinearPlantConfig(model_node)) return MakeLinearPlantFromConfig(model_node);

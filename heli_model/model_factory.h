@@ -27,6 +27,9 @@ std::unique_ptr<Plant> MakePlant(const std::filesystem::path& parameter_file,
 struct ModelSpec {
   std::filesystem::path file;
   PlantOptions options;
+  /// A plant given inline (`model: {linear: ...}` or `{transfer_function: ...}`, heli_model/
+  /// linear_plant.h) instead of a parameter file: built once when read (it is immutable).
+  std::shared_ptr<const Plant> inline_plant;
 };
 
 /// The one reader of a `model:` block: {params: FILE_OR_NAME, perturb: {...}, servos: bool,
@@ -34,7 +37,8 @@ struct ModelSpec {
 /// and the shipped names when it does not exist).
 ModelSpec ReadModelSpec(const ConfigNode& model_node);
 
-/// MakePlant(spec.file, spec.options).
+/// MakePlant(spec.file, spec.options), or the inline plant. An inline plant has no named
+/// parameters: perturbations of it are an InputError.
 std::unique_ptr<Plant> MakePlant(const ModelSpec& spec);
 
 /// MakePlant(ReadModelSpec(model_node)); or a linear plant {linear: {A, B, C, ...}} /

@@ -174,8 +174,8 @@ TEST(CampaignTest, ResumedShardSkipsFinishedSamples) {
   for (std::size_t k = 0; k < again.size(); ++k) {
     const double first = again[k].outcomes.front().metrics.front().second;
     // The finished samples were not flown again (they keep the marker); the others were.
-    if (k < 3) EXPECT_EQ(first, -12345.0) << k;
-    if (k >= 3) EXPECT_EQ(first, all[k].outcomes.front().metrics.front().second) << k;
+    const double expected = k < 3 ? -12345.0 : all[k].outcomes.front().metrics.front().second;
+    EXPECT_EQ(first, expected) << k;
   }
 }
 
