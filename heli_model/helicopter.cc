@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace heliadapt::model {
@@ -78,8 +79,6 @@ const ParameterSpec<HelicopterParams> kHelicopterParameters[kNumHelicopterParame
     {"eps_inflow", "m/s", &H::eps_inflow, 1e-9, 10.0, "smoothing of the momentum-theory flow speed"},
     {"eps_Omega", "rad/s", &H::eps_Omega, 1e-9, 1e3, "smoothing of |Omega| in the inflow ratio and the profile torque"},
     {"stall_sharpness", "1", &H::stall_sharpness, 2.0, 64.0, "exponent n of the smooth stall limit (even)", true},
-    {"inflow_newton_steps", "1", &H::inflow_newton_steps, 1.0, 50.0, "fixed Newton step count for the induced velocity", true},
-    {"inflow_step_max", "m/s", &H::inflow_step_max, 1e-6, 1e3, "scale of the smooth Newton step limit"},
     {"K_quat", "1/s", &H::K_quat, 0.0, 1e3, "quaternion norm-restoring gain"},
     {"servo_omega_n", "rad/s", &H::servo_omega_n, 1e-3, 1e5, "servo natural frequency"},
     {"servo_zeta", "1", &H::servo_zeta, 0.0, 100.0, "servo damping ratio"},
@@ -99,6 +98,63 @@ const ParameterSpec<HelicopterParams> kHelicopterParameters[kNumHelicopterParame
     {"U_col_rate_max", "rad/s", &H::U_col_rate_max, 1e-6, 1e4, "collective servo rate limit"},
     {"U_thr_rate_max", "1/s", &H::U_thr_rate_max, 1e-6, 1e4, "throttle servo rate limit"},
 };
+
+namespace detail {
+
+// A hand-written safeguarded Newton iteration (Newton kept inside a bracket, bisection when a
+// step leaves it, as in Press et al., Numerical Recipes, "rtsafe") rather than a library
+// root finder: it runs inside every derivative evaluation, must not allocate, and the bracket
+// comes from the physics (0 and w_b) for free. Boost.Math's newton_raphson_iterate would do the
+// same but is not among the project's dependencies; GSL's solvers allocate their state.
+double SolveInflow(double a, double k, double w_b, double w_r, double v_xy2, double eps2,
+                   double v_start) {
+  if (!std::isfinite(a) || !std::isfinite(k) || !std::isfinite(w_b) || !std::isfinite(w_r) ||
+      !std::isfinite(v_xy2) || !std::isfinite(eps2)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  auto residual = [&](double v) {
+    const double flow = w_r - v;
+    return a * v * std::sqrt(v_xy2 + flow * flow + eps2) - k * (w_b - v);
+  };
+  double lo = std::min(0.0, w_b), hi = std::max(0.0, w_b);
+  double r_lo = residual(lo), r_hi = residual(hi);
+  // For k >= 0 the bracket [min(0, w_b), max(0, w_b)] holds a root; otherwise (a rotor turning
+  // backwards) widen it: R ~ a v |v| for large |v|, so a few doublings suffice.
+  for (int i = 0; i < 200 && r_lo > 0.0; ++i) r_lo = residual(lo = 2.0 * lo - 1.0);
+  for (int i = 0; i < 200 && r_hi < 0.0; ++i) r_hi = residual(hi = 2.0 * hi + 1.0);
+  if (r_lo == 0.0) return lo;
+  if (r_hi == 0.0) return hi;
+  HELIADAPT_CHECK(r_lo < 0.0 && r_hi > 0.0, "inflow residual has no sign change in its bracket");
+  double v = std::clamp(v_start, lo, hi);
+  // Bisection halves the bracket, Newton converges quadratically near the root: 200 steps
+  // reach round-off from any bracket a double can hold.
+  for (int i = 0; i < 200; ++i) {
+    const double flow = w_r - v;
+    const double s = std::sqrt(v_xy2 + flow * flow + eps2);
+    const double r = a * v * s - k * (w_b - v);
+    if (r == 0.0) return v;
+    if (r < 0.0) {
+      lo = v;
+    } else {
+      hi = v;
+    }
+    const double slope = a * (s - v * flow / s) + k;
+    const double newton = slope > 0.0 ? v - r / slope : v;
+    if (newton > lo && newton < hi) {
+      // The error after a Newton step of size h is about h^2 R'' / (2 R') ~ h^2 / |v|: a
+      // step below 1e-9 |v| leaves 1e-18 |v|, below round-off.
+      const double step = newton - v;
+      v = newton;
+      if (std::abs(step) <= 1e-9 * std::abs(v) + 1e-12) break;
+    } else {
+      v = 0.5 * (lo + hi);
+      if (hi - lo <= 4e-16 * std::abs(v) + 1e-300) break;
+    }
+  }
+  return v;
+}
+
+}  // namespace detail
 
 namespace {
 
@@ -187,7 +243,6 @@ Helicopter::Helicopter(HelicopterParams params, ParameterSource source, Helicopt
   k_.K_cross = 8.0 * nu2_minus_1 / k_.gamma_mr;
   k_.K_beta_per_omega2 = 0.75 * P.b_mr * (P.e_mr / P.R_mr) * P.I_b;
   k_.inertia_det = P.Ixx * P.Izz - P.Ixz * P.Ixz;
-  k_.newton_steps = static_cast<int>(P.inflow_newton_steps);
   k_.stall_half_power = static_cast<int>(P.stall_sharpness) / 2;
   for (int n = 2 * k_.stall_half_power, count = 0; n >= 2 && n % 2 == 0; n /= 2) {
     ++count;

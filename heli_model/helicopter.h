@@ -25,9 +25,12 @@
 //    exact mirror image (y -> -y) of the one with spin_mr = -1.
 //  - Main-rotor inflow: T = k (w_b - v_i), k = rho Omega R^2 a b c / 4, w_b = w_r + 2/3
 //    Omega R theta0 (untwisted blades); momentum T = 2 rho A G v_i sqrt(V_xy^2 + (w_r -
-//    v_i)^2 + eps_inflow^2) with G the ground-effect factor. v_i is found from a closed-form
-//    guess (exact in hover) by `inflow_newton_steps` Newton steps, each step limited smoothly
-//    to about `inflow_step_max`: a fixed count keeps f smooth for automatic differentiation.
+//    v_i)^2 + eps_inflow^2) with G the ground-effect factor, for either sign of the thrust
+//    (a tail rotor at strong left pedal pushes the other way). v_i is the root of the residual
+//    R(v) = 2 rho A G v s(v) - k (w_b - v), solved to round-off on double by Newton steps
+//    kept inside a bracket that always holds a root (detail::SolveInflow); for Jets and complex
+//    steps one Newton step in T from that root adds the derivatives -R_theta / R_v (implicit
+//    function theorem), exact without iterating in Jet arithmetic.
 //  - Ground effect: G = 1 + K_GE (1 - h/(2 R))^2 for hub height h = -z_hub below one rotor
 //    diameter, G = 1 above (C1-continuous at h = 2 R). G > 1 lowers the induced velocity at a
 //    given thrust, i.e. more thrust for the same power.
@@ -147,8 +150,6 @@ struct HelicopterParams {
   double eps_inflow;           ///< smoothing speed of the momentum-theory flow, m/s
   double eps_Omega;            ///< smoothing of |Omega| (inflow ratio, profile torque), rad/s
   double stall_sharpness;      ///< exponent n of the smooth stall limit (even), 1
-  double inflow_newton_steps;  ///< fixed number of Newton steps for v_i, 1
-  double inflow_step_max;      ///< scale of the smooth Newton step limit, m/s
   double K_quat;               ///< quaternion norm-restoring gain, 1/s
   double servo_omega_n;        ///< servo natural frequency, rad/s
   double servo_zeta;           ///< servo damping ratio, 1
@@ -164,7 +165,7 @@ struct HelicopterParams {
   double U_thr_rate_max;          ///< throttle servo rate limit, 1/s
 };
 
-inline constexpr int kNumHelicopterParameters = 84;
+inline constexpr int kNumHelicopterParameters = 82;
 /// The table that drives loading, printing, perturbation and round trip of HelicopterParams.
 extern const ParameterSpec<HelicopterParams> kHelicopterParameters[kNumHelicopterParameters];
 
@@ -183,6 +184,20 @@ double Value(const ceres::Jet<double, N>& x) {
 }
 inline double Value(const std::complex<double>& x) { return x.real(); }
 
+/// The induced velocity v of momentum theory with blade-element thrust: the root of
+///   R(v) = a v s(v) - k (w_b - v),   s(v) = sqrt(v_xy2 + (w_r - v)^2 + eps2),
+/// a = 2 rho A G > 0 (kg/m), k = rho Omega R^2 a b c / 4 (kg/s), w_b = w_r + 2/3 Omega R theta
+/// (m/s), on double, to round-off. R grows like a v |v| at both ends, so a root always exists;
+/// for k >= 0 it lies between 0 and w_b (R(0) = -k w_b and R(w_b) = a w_b s(w_b) have opposite
+/// signs), so the thrust k (w_b - v) has the sign of w_b. Newton steps are kept inside a
+/// bracket of the root and replaced by bisection when they leave it, so the solve converges
+/// from any start. R is monotonic except where (w_r - v)(w_r - 2 v) < -(v_xy2 + eps2) - k s / a
+/// (the vortex-ring state of axial descent, outside momentum theory's validity); there it may
+/// have three roots, and the one found may jump as the flow changes. `v_start` is the first
+/// iterate (clamped into the bracket). Returns NaN for non-finite arguments.
+double SolveInflow(double a, double k, double w_b, double w_r, double v_xy2, double eps2,
+                   double v_start);
+
 /// Constants derived once from the parameters (no work per derivative call).
 struct RotorConstants {
   double radius_m = 0;
@@ -199,7 +214,6 @@ struct HelicopterConstants {
   double K_cross = 0;          ///< 8 (nu^2 - 1) / gamma, 1
   double K_beta_per_omega2 = 0;  ///< hub stiffness / Omega^2, kg m^2
   double inertia_det = 0;      ///< Ixx Izz - Ixz^2, kg^2 m^4
-  int newton_steps = 0;
   int stall_half_power = 0;    ///< stall_sharpness / 2
   /// log2(stall_sharpness) when it is a power of two (the 1/n-th root is then that many
   /// square roots, cheaper than pow and the same to round-off), else -1.
@@ -275,7 +289,7 @@ class Helicopter {
   struct RotorSolution {
     T thrust_N, v_induced_m_s, torque_N_m;
   };
-  /// Blade-element thrust with momentum inflow, solved by the fixed Newton count.
+  /// Blade-element thrust with momentum inflow (detail::SolveInflow), torque.
   template <typename T>
   RotorSolution<T> SolveRotor(const detail::RotorConstants& rotor, const T& omega_rad_s,
                               const T& theta_rad, const T& w_r_m_s, const T& v_xy2_m2_s2,
@@ -310,32 +324,30 @@ auto Helicopter::SolveRotor(const detail::RotorConstants& rotor, const T& omega_
   const T k = T(rotor.k_per_omega) * omega_rad_s;  // dT/d(w_b - v_i), kg/s
   const T a = T(rotor.two_rho_area) * ground_factor;
   const T w_b = w_r_m_s + T(2.0 / 3.0 * rotor.radius_m) * omega_rad_s * theta_rad;
-  const T eps2 = T(params_.eps_inflow * params_.eps_inflow);
-  // Closed-form start: a v (Vt + v) = k (w_b - v), exact in hover (w_r = V_xy = 0, eps -> 0).
-  const T v_t = sqrt(v_xy2_m2_s2 + w_r_m_s * w_r_m_s + eps2);
-  const T b_coef = a * v_t + k;
-  T disc = b_coef * b_coef + T(4.0) * a * k * w_b;
-  if (Value(disc) < 0.01 * Value(b_coef * b_coef)) disc = T(0.01) * b_coef * b_coef;
-  T v = T(2.0) * k * w_b / (b_coef + sqrt(disc));
-  const T step_max = T(params_.inflow_step_max);
-  for (int i = 0; i < k_.newton_steps; ++i) {
+  const double eps2 = params_.eps_inflow * params_.eps_inflow;
+  // First iterate: a v (v_t + |v|) = k (w_b - v) with s(v) ~ v_t + |v|, exact in hover
+  // (w_r = V_xy = 0, eps -> 0) for either sign of w_b.
+  const double a_value = Value(a), k_value = Value(k), w_b_value = Value(w_b);
+  const double v_t = std::sqrt(Value(v_xy2_m2_s2) + Value(w_r_m_s) * Value(w_r_m_s) + eps2);
+  const double b_coef = a_value * v_t + k_value;
+  const double w_b_abs = std::abs(w_b_value);
+  const double disc = std::max(b_coef * b_coef + 4.0 * a_value * k_value * w_b_abs, 0.01 * b_coef * b_coef);
+  const double start = std::copysign(2.0 * k_value * w_b_abs / (b_coef + std::sqrt(disc)), w_b_value);
+  T v = T(detail::SolveInflow(a_value, k_value, w_b_value, Value(w_r_m_s), Value(v_xy2_m2_s2), eps2,
+                              std::isfinite(start) ? start : 0.0));
+  if constexpr (!std::is_same_v<T, double>) {
+    // One Newton step in T from the root: its value moves by round-off only, and its
+    // derivative part becomes dv = -(dR at fixed v) / R_v, the implicit-function derivative.
+    // SolveInflow ends at a root where R rises (R_v >= 0); within 1 % of a fold of R (R_v ->
+    // 0, vortex-ring state, see SolveInflow) the slope is floored, and the derivative there is
+    // that of a damped step, not exact.
     const T flow = w_r_m_s - v;
-    const T s = sqrt(v_xy2_m2_s2 + flow * flow + eps2);
+    const T s = sqrt(v_xy2_m2_s2 + flow * flow + T(eps2));
     const T residual = a * v * s - k * (w_b - v);
     T slope = a * (s - v * flow / s) + k;
-    const T slope_floor = T(0.25) * (a * s + k);
+    const T slope_floor = T(0.01) * (a * s + k);
     if (Value(slope) < Value(slope_floor)) slope = slope_floor;
-    T step = -residual / slope;
-    const T ratio = step / step_max;
-    step = step / sqrt(T(1.0) + ratio * ratio);
-    v = v + step;
-    // On double, stop once a step is below 1e-10 of v: Newton converges quadratically, so the
-    // remaining error is of order 1e-20 and further steps only change v's last bit (measured
-    // against the fixed count in heli_model's tests). Jets keep the fixed count, so the
-    // derivative iterates converge with the value. Most evaluations stop after 2-3 steps of 6.
-    if constexpr (std::is_same_v<T, double>) {
-      if (std::abs(step) <= 1e-10 * (std::abs(v) + 1e-3)) break;
-    }
+    v = v - residual / slope;
   }
   RotorSolution<T> out{k * (w_b - v), v, T(0.0)};
   // Induced power T (v_i - w_r) divided by Omega without dividing: k / Omega is a constant.

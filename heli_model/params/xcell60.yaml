@@ -72,8 +72,6 @@ parameters:
   eps_inflow: {value: 0.01, unit: m/s, source: "model choice: keeps the momentum flow speed positive"}
   eps_Omega: {value: 1.0, unit: rad/s, source: "model choice: a stopped rotor (Omega = 0) stays finite and feels no profile torque"}
   stall_sharpness: {value: 8, unit: "1", source: "model choice: smooth stall limit exponent"}
-  inflow_newton_steps: {value: 6, unit: "1", source: "model choice: converged to round-off from the closed-form start"}
-  inflow_step_max: {value: 2.0, unit: m/s, source: "model choice: Newton step damping scale"}
   K_quat: {value: 1.0, unit: 1/s, source: "model choice: quaternion norm restoring"}
   servo_omega_n: {value: 38.23, unit: rad/s, source: "Kahn"}
   servo_zeta: {value: 0.512, unit: "1", source: "Kahn"}

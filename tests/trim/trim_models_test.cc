@@ -110,14 +110,11 @@ TEST(TrimModels, HelicopterRandomStartsEvidence) {
         stats.stage2_only_other_trim, 100.0 * stats.both_stages_rate(),
         stats.both_stages_other_trim);
     EXPECT_GE(stats.both_stages_found, stats.stage2_only_found - 2) << maneuver.description;
-    // Hover has a second, spurious equilibrium of the model (tail-rotor thrust is not monotonic
-    // in U_ped: a second yaw balance near U_ped = -0.23 rad); a start there is a converged
-    // trim, just not the physical one. Every start must end in a trim of some kind.
-    EXPECT_GE(stats.both_stages_found + stats.both_stages_other_trim, starts * 9 / 10)
-        << maneuver.description;
-    if (maneuver.kind != "hover") {
-      EXPECT_GE(stats.both_stages_rate(), 0.9) << maneuver.description;
-    }
+    EXPECT_GE(stats.both_stages_rate(), 0.9) << maneuver.description;
+    // The tail thrust rises with U_ped (tests/heli_model/inflow_test.cc), so there is one yaw
+    // balance: no start converges to a second equilibrium.
+    EXPECT_EQ(stats.stage2_only_other_trim, 0) << maneuver.description;
+    EXPECT_EQ(stats.both_stages_other_trim, 0) << maneuver.description;
   }
 }
 
