@@ -1,8 +1,11 @@
 #include "core/config.h"
 
+#include "core/suggest.h"
+#include "core/input_file.h"
+#include "core/yaml_scan.h"
+
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -48,20 +51,6 @@ nlohmann::json ToJson(const YAML::Node& node) {
   }
 }
 
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    current[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
-    }
-    std::swap(previous, current);
-  }
-  return previous[b.size()];
-}
-
 std::string JoinPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
@@ -74,6 +63,13 @@ ConfigNode::ConfigNode(std::shared_ptr<State> state, YAML::Node node, std::strin
       pointer_(std::move(pointer)) {}
 
 ConfigNode ConfigNode::Parse(const std::string& text, const std::string& file_label) {
+  if (text.size() > kMaxConfigBytes) {
+    throw InputError(file_label, 0, "", "is " + std::to_string(text.size()) +
+                                            " bytes: a configuration file is limited to 4 MiB");
+  }
+  // Duplicate keys, further documents and alias expansion are checked on the event stream
+  // first: the Node API below hides the first two and expands aliases without a bound.
+  ScanYaml(text, file_label);
   auto state = std::make_shared<State>();
   state->file = file_label;
   state->directory = std::filesystem::path(file_label).parent_path();
@@ -91,11 +87,7 @@ ConfigNode ConfigNode::Parse(const std::string& text, const std::string& file_la
 }
 
 ConfigNode ConfigNode::LoadFile(const std::filesystem::path& path) {
-  std::ifstream stream(path);
-  if (!stream) throw InputError(path.string(), 0, "", "cannot open the file for reading");
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return Parse(buffer.str(), path.string());
+  return Parse(ReadInputFile(path, "configuration file"), path.string());
 }
 
 const std::string& ConfigNode::file() const { return state_->file; }

@@ -37,9 +37,12 @@ struct ConfigLocation {
 
 class ConfigNode {
  public:
-  /// Loads and parses a YAML file. Throws InputError if it cannot be read or parsed.
+  /// Loads and parses a YAML file (a regular file of at most kMaxConfigBytes). Throws
+  /// InputError if it cannot be read or parsed.
   static ConfigNode LoadFile(const std::filesystem::path& path);
-  /// Parses YAML text; `file_label` names it in error messages.
+  /// Parses YAML text; `file_label` names it in error messages. Beyond YAML syntax, throws
+  /// InputError for a key given twice in one mapping, a second document, text longer than
+  /// kMaxConfigBytes and more values than core/yaml_scan.h allows once aliases are expanded.
   static ConfigNode Parse(const std::string& text, const std::string& file_label);
 
   const std::string& file() const;
