@@ -214,22 +214,28 @@ Helicopter::Helicopter(HelicopterParams params, ParameterSource source, Helicopt
   }
   const HelicopterParams& P = params_;
   const std::string& file = source_.file;
-  auto fail = [&](const std::string& key, const std::string& problem) {
-    throw InputError(file, 0, key, problem);
+  // `involved`: the parameters of the constraint (a perturbation of one of them is blamed).
+  auto fail = [&](const std::string& key, const std::string& problem, const std::vector<std::string>& involved) {
+    throw CrossParameterError(source_, key, problem, involved);
   };
-  if (P.spin_mr != 1.0 && P.spin_mr != -1.0) fail("spin_mr", "must be +1 or -1");
+  if (P.spin_mr != 1.0 && P.spin_mr != -1.0) fail("spin_mr", "must be +1 or -1", {"spin_mr"});
   if (P.Ixx * P.Izz - P.Ixz * P.Ixz <= 0.0) {
-    fail("Ixz", "inertia matrix is not positive definite: Ixx Izz - Ixz^2 <= 0");
+    fail("Ixz", "inertia matrix is not positive definite: Ixx Izz - Ixz^2 <= 0", {"Ixx", "Izz", "Ixz"});
   }
-  if (P.e_mr >= P.R_mr) fail("e_mr", "hinge offset must be smaller than the rotor radius R_mr");
-  if (P.s_FB > P.R_FB) fail("s_FB", "paddle span must not exceed the flybar radius R_FB");
-  if (static_cast<int>(P.stall_sharpness) % 2 != 0) fail("stall_sharpness", "must be even");
+  if (P.e_mr >= P.R_mr) {
+    fail("e_mr", "hinge offset must be smaller than the rotor radius R_mr", {"e_mr", "R_mr"});
+  }
+  if (P.s_FB > P.R_FB) fail("s_FB", "paddle span must not exceed the flybar radius R_FB", {"s_FB", "R_FB"});
+  if (static_cast<int>(P.stall_sharpness) % 2 != 0) fail("stall_sharpness", "must be even", {"stall_sharpness"});
   const double limits[5][2] = {{P.U_rcyc_min, P.U_rcyc_max}, {P.U_pcyc_min, P.U_pcyc_max},
                                {P.U_ped_min, P.U_ped_max}, {P.U_col_min, P.U_col_max},
                                {P.U_thr_min, P.U_thr_max}};
-  const char* limit_names[] = {"U_rcyc_max", "U_pcyc_max", "U_ped_max", "U_col_max", "U_thr_max"};
+  const char* limit_names[][2] = {{"U_rcyc_min", "U_rcyc_max"}, {"U_pcyc_min", "U_pcyc_max"}, {"U_ped_min", "U_ped_max"},
+                                  {"U_col_min", "U_col_max"}, {"U_thr_min", "U_thr_max"}};
   for (int i = 0; i < 5; ++i) {
-    if (!(limits[i][0] < limits[i][1])) fail(limit_names[i], "upper limit must exceed the lower limit");
+    if (!(limits[i][0] < limits[i][1])) {
+      fail(limit_names[i][1], "upper limit must exceed the lower limit", {limit_names[i][0], limit_names[i][1]});
+    }
   }
   if (options_.rate_limits && !options_.servos) {
     throw InputError(file, 0, "rate_limits", "servo rate limits need servos: true");
@@ -264,7 +270,7 @@ Helicopter Helicopter::FromFile(const std::filesystem::path& file,
                                 HelicopterOptions options) {
   ParameterSource source;
   HelicopterParams params = LoadParameters(file, "helicopter", kHelicopterParameters, &source);
-  ApplyPerturbations(perturbations, kHelicopterParameters, file.string(), &params, &source);
+  ApplyPerturbations(perturbations, kHelicopterParameters, "helicopter", file.string(), &params, &source);
   return Helicopter(params, std::move(source), options);
 }
 

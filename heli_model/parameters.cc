@@ -2,9 +2,12 @@
 
 #include <openssl/evp.h>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
+
+#include "core/input_file.h"
+#include "core/suggest.h"
 
 namespace heliadapt::model {
 
@@ -25,11 +28,7 @@ std::string Sha256Hex(const std::string& bytes) {
 }
 
 std::string ReadWholeFile(const std::filesystem::path& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) throw InputError(path.string(), 0, "", "cannot open the file for reading");
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
+  return ReadInputFile(path, "parameter file");
 }
 
 namespace detail {
@@ -94,6 +93,50 @@ std::string QuoteYaml(const std::string& text) {
 
 }  // namespace detail
 
+InputError PerturbationError(const ParameterPerturbation& perturbation, const std::string& file,
+                             const std::string& fallback_key, const std::string& problem) {
+  if (perturbation.config_file.empty()) return InputError(file, 0, fallback_key, problem);
+  return InputError(perturbation.config_file, perturbation.config_line, perturbation.config_key, problem);
+}
+
+InputError CrossParameterError(const ParameterSource& source, const std::string& key, const std::string& problem,
+                               const std::vector<std::string>& involved) {
+  for (auto p = source.perturbations.rbegin(); p != source.perturbations.rend(); ++p) {
+    if (p->config_file.empty() || std::find(involved.begin(), involved.end(), p->name) == involved.end()) continue;
+    return PerturbationError(*p, source.file, key,
+                             problem + " after this perturbation of " + p->name + " (parameter file " + source.file + ")");
+  }
+  return InputError(source.file, 0, key, problem);
+}
+
+namespace detail {
+
+std::string UnknownParameterProblem(const std::string& name, const std::vector<std::string>& names,
+                                    const std::string& model_kind, const std::string& file) {
+  const std::string problem = "no parameter '" + name + "' in the " + model_kind + " parameter set " + file;
+  if (const std::string suggestion = DidYouMean(name, names); !suggestion.empty()) return problem + suggestion;
+  std::string list;
+  for (const auto& candidate : names) list += (list.empty() ? "" : ", ") + candidate;
+  return problem + "; its parameters: " + list;
+}
+
+std::string PerturbedRangeProblem(const ParameterPerturbation& perturbation, double before, double after,
+                                  double min, double max, bool integer, const std::string& unit,
+                                  const std::string& file) {
+  std::ostringstream problem;
+  problem << "scale " << perturbation.scale << " and offset " << perturbation.offset << " make "
+          << perturbation.name << " = " << after << " " << unit << " (from " << before << " " << unit << " in "
+          << file << "), which is physically impossible: ";
+  if (std::isfinite(after) && after >= min && after <= max && integer) {
+    problem << "it must be a whole number";
+  } else {
+    problem << "expected " << min << " <= " << perturbation.name << " <= " << max << " " << unit;
+  }
+  return problem.str();
+}
+
+}  // namespace detail
+
 std::vector<ParameterPerturbation> ReadPerturbations(const ConfigNode& perturb) {
   std::vector<ParameterPerturbation> list;
   if (!perturb.IsMap()) throw perturb.Error("", "expected {NAME: {scale: S, offset: O}, ...}");
@@ -101,6 +144,10 @@ std::vector<ParameterPerturbation> ReadPerturbations(const ConfigNode& perturb) 
     const ConfigNode entry = perturb.Child(name);
     ParameterPerturbation perturbation;
     perturbation.name = name;
+    const InputError where = perturb.Error(name, "");
+    perturbation.config_file = where.file();
+    perturbation.config_line = where.line();
+    perturbation.config_key = where.key();
     perturbation.scale = entry.GetInRange("scale", 1.0, 0.0, 100.0, "a factor in [0, 100]");
     perturbation.offset = entry.Get<double>("offset", 0.0);
     list.push_back(perturbation);

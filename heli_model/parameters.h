@@ -15,6 +15,7 @@
 // Every parameter of the table must be present, no other may be, and `unit` must equal the
 // table's unit exactly (no silent unit conversion).
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -42,7 +43,17 @@ struct ParameterPerturbation {
   std::string name;
   double scale = 1.0;
   double offset = 0.0;  ///< in the parameter's own unit
+  /// Where it was given (a configuration's `perturb:` entry), so that an unknown name or an
+  /// impossible result is reported there; empty when it was made in code (box corners).
+  std::string config_file{};
+  int config_line = 0;
+  std::string config_key{};  ///< e.g. "model.perturb.Iyy"
 };
+
+/// The InputError for `problem` at the configuration entry of `perturbation`, or, when it
+/// was not read from a configuration, at `file` (the parameter file) and key `fallback_key`.
+InputError PerturbationError(const ParameterPerturbation& perturbation, const std::string& file,
+                             const std::string& fallback_key, const std::string& problem);
 
 /// Metadata of a loaded parameter set.
 struct ParameterSource {
@@ -56,7 +67,8 @@ struct ParameterSource {
 /// SHA-256 of a byte string, lowercase hex (used for parameter-file hashes).
 std::string Sha256Hex(const std::string& bytes);
 
-/// Reads the whole file; throws InputError when it cannot be read.
+/// Reads the whole file (a regular file of at most kMaxConfigBytes, core/input_file.h); throws
+/// InputError when it cannot be read.
 std::string ReadWholeFile(const std::filesystem::path& path);
 
 namespace detail {
@@ -95,28 +107,52 @@ Params LoadParameters(const std::filesystem::path& path, const std::string& mode
   return params;
 }
 
-/// Applies perturbations by name. Throws InputError (file/key from `where`) for an unknown
-/// name or a result outside the physical range.
+namespace detail {
+/// "no parameter 'NAME' in the MODEL parameter set FILE" with the closest names of `names`.
+std::string UnknownParameterProblem(const std::string& name, const std::vector<std::string>& names,
+                                    const std::string& model_kind, const std::string& file);
+/// The value after a perturbation is outside [min, max] or not whole: what, from what, why.
+std::string PerturbedRangeProblem(const ParameterPerturbation& perturbation, double before, double after,
+                                  double min, double max, bool integer, const std::string& unit,
+                                  const std::string& file);
+}  // namespace detail
+
+/// Applies perturbations by name (value * scale + offset). Throws InputError at the
+/// perturbation's configuration entry (PerturbationError; the parameter file `where` when it
+/// has none) for an unknown name or a result outside the physical range.
 template <typename Params, std::size_t N>
 void ApplyPerturbations(const std::vector<ParameterPerturbation>& perturbations,
-                        const ParameterSpec<Params> (&table)[N], const std::string& where,
-                        Params* params, ParameterSource* source) {
+                        const ParameterSpec<Params> (&table)[N], const std::string& model_kind,
+                        const std::string& where, Params* params, ParameterSource* source) {
   for (const auto& perturbation : perturbations) {
     const ParameterSpec<Params>* found = nullptr;
     for (const auto& spec : table) {
       if (perturbation.name == spec.name) found = &spec;
     }
     if (found == nullptr) {
-      throw InputError(where, 0, "perturb." + perturbation.name,
-                       "no parameter of that name in this model");
+      std::vector<std::string> names;
+      for (const auto& spec : table) names.push_back(spec.name);
+      throw PerturbationError(perturbation, where, "perturb." + perturbation.name,
+                              detail::UnknownParameterProblem(perturbation.name, names, model_kind, where));
     }
     double& value = params->*found->member;
+    const double before = value;
     value = value * perturbation.scale + perturbation.offset;
-    detail::CheckRange(where, found->name, value, found->min, found->max, found->integer, found->unit,
-                       "after perturbation");
+    const bool whole = !found->integer || value == std::round(value);
+    if (!std::isfinite(value) || value < found->min || value > found->max || !whole) {
+      throw PerturbationError(perturbation, where, found->name,
+                              detail::PerturbedRangeProblem(perturbation, before, value, found->min, found->max,
+                                                            found->integer, found->unit, where));
+    }
     if (source != nullptr) source->perturbations.push_back(perturbation);
   }
 }
+
+/// The InputError for a broken cross-parameter constraint (`problem`, about `key`) that
+/// involves the parameters `involved`: at the configuration entry of the last perturbation of
+/// one of them when there is one (the perturbation broke it), else at source.file and `key`.
+InputError CrossParameterError(const ParameterSource& source, const std::string& key, const std::string& problem,
+                               const std::vector<std::string>& involved);
 
 /// Reads `perturb: {NAME: {scale: S, offset: O}, ...}` from a configuration node.
 std::vector<ParameterPerturbation> ReadPerturbations(const ConfigNode& perturb);

@@ -96,11 +96,12 @@ Quadrotor::Quadrotor(QuadrotorParams params, ParameterSource source, QuadrotorOp
   options_.Validate();
   const QuadrotorParams& P = params_;
   if (!(P.omega_min < P.omega_max)) {
-    throw InputError(source_.file, 0, "parameters.omega_min", "omega_min must be below omega_max");
+    throw CrossParameterError(source_, "parameters.omega_min", "omega_min must be below omega_max",
+                              {"omega_min", "omega_max"});
   }
   if (!(P.command_min < P.command_max)) {
-    throw InputError(source_.file, 0, "parameters.command_min",
-                     "command_min must be below command_max");
+    throw CrossParameterError(source_, "parameters.command_min", "command_min must be below command_max",
+                              {"command_min", "command_max"});
   }
   layout_ = options_.layout;
   if (layout_ == QuadrotorLayout::kFromParameters) {
@@ -141,7 +142,7 @@ Quadrotor Quadrotor::FromFile(const std::filesystem::path& file,
                               QuadrotorOptions options) {
   ParameterSource source;
   QuadrotorParams params = LoadParameters(file, "quadrotor", kQuadrotorParameters, &source);
-  ApplyPerturbations(perturbations, kQuadrotorParameters, file.string(), &params, &source);
+  ApplyPerturbations(perturbations, kQuadrotorParameters, "quadrotor", file.string(), &params, &source);
   return Quadrotor(params, std::move(source), options);
 }
 
