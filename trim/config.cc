@@ -3,6 +3,8 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
+#include <sstream>
 
 #include "trim/internal.h"
 #include "trim/trim.h"
@@ -61,6 +63,61 @@ double ReadQuantity(const ConfigNode& parent, const std::string& key, const std:
   return ReadQuantity(parent.Child(key), si_unit);
 }
 
+// What a maneuver may ask, in SI. Beyond these no model here means anything, and a solver
+// given such a value would only report a numerical failure for what is a typing error.
+constexpr double kMaxSpeed_m_s = 200.0;                        // 390 kn; rotorcraft fly below 120 m/s
+constexpr double kMaxTurnRate_rad_s = 2.0 * std::numbers::pi;  // a turn per second
+constexpr double kMaxHeading_rad = 2.0 * std::numbers::pi;     // one turn either way
+constexpr double kMaxAltitude_m = 30000.0;                     // above any rotorcraft's ceiling
+constexpr double kMaxRotorSpeed_rad_s = 1e4;                   // 95,000 rpm
+constexpr double kMaxMagnitude = 1e6;                          // any fixed, free or commanded value
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// A quantity (ReadQuantity) that must lie in [lo, hi] SI; `what` explains the range.
+double ReadBoundedQuantity(const ConfigNode& parent, const std::string& key, const std::string& si_unit,
+                           std::optional<double> default_value, double lo, double hi, const std::string& what) {
+  const double value = default_value ? ReadQuantity(parent, key, si_unit, *default_value)
+                                     : ReadQuantity(parent.Child(key), si_unit);
+  if (!(value >= lo && value <= hi)) {
+    throw parent.Error(key, "value " + Format(value) + " " + si_unit + " is out of range: expected " + Format(lo) +
+                                " to " + Format(hi) + " " + si_unit + " (" + what + ")");
+  }
+  return value;
+}
+
+double ReadSpeed(const ConfigNode& parent, const std::string& key, std::optional<double> default_value) {
+  return ReadBoundedQuantity(parent, key, "m/s", default_value, -kMaxSpeed_m_s, kMaxSpeed_m_s,
+                             "faster than any rotorcraft flies");
+}
+
+// Height of the CG above the ground plane z = 0 (m); below it is underground.
+double ReadAltitude(const ConfigNode& parent, const std::string& key) {
+  const double altitude = ReadQuantity(parent.Child(key), "m");
+  if (altitude < 0.0) {
+    throw parent.Error(key, "altitude " + Format(altitude) + " m is underground: expected 0 to " +
+                                Format(kMaxAltitude_m) + " m above the ground plane");
+  }
+  if (!(altitude <= kMaxAltitude_m)) {
+    throw parent.Error(key, "altitude " + Format(altitude) + " m is out of range: expected 0 to " +
+                                Format(kMaxAltitude_m) + " m (above any rotorcraft's ceiling)");
+  }
+  return altitude;
+}
+
+// A fixed, guessed, bounding or commanded value of a trim variable.
+double CheckMagnitude(const ConfigNode& parent, const std::string& key, double value, const std::string& unit) {
+  if (!(std::abs(value) <= kMaxMagnitude)) {
+    throw parent.Error(key, "value " + Format(value) + " " + unit + " has a magnitude above " + Format(kMaxMagnitude) +
+                                ": not a value a trim can have");
+  }
+  return value;
+}
+
 // SI unit of a variable name for quantity parsing: angles rad, rates rad/s, others as given.
 std::string QuantityUnit(const std::string& unit) { return unit; }
 
@@ -75,7 +132,8 @@ void ApplyGeneralKeys(const ConfigNode& node, const model::Plant& plant, Maneuve
                       " has phi, theta, psi and its states and inputs without the quaternion)");
       }
       variable->fixed = true;
-      variable->value = ReadQuantity(fixed->Child(name), QuantityUnit(variable->unit));
+      variable->value =
+          CheckMagnitude(*fixed, name, ReadQuantity(fixed->Child(name), QuantityUnit(variable->unit)), variable->unit);
     }
   }
   if (auto free = node.OptionalChild("free")) {
@@ -86,16 +144,19 @@ void ApplyGeneralKeys(const ConfigNode& node, const model::Plant& plant, Maneuve
       variable->fixed = false;
       const ConfigNode spec = free->Child(name);
       if (spec.IsScalar()) {
-        variable->value = ReadQuantity(spec, variable->unit);
+        variable->value = CheckMagnitude(*free, name, ReadQuantity(spec, variable->unit), variable->unit);
         continue;
       }
-      if (spec.Has("guess")) variable->value = ReadQuantity(spec.Child("guess"), variable->unit);
+      auto read = [&](const char* key) {
+        return CheckMagnitude(spec, key, ReadQuantity(spec.Child(key), variable->unit), variable->unit);
+      };
+      if (spec.Has("guess")) variable->value = read("guess");
       if (spec.Has("min")) {
-        variable->lower = ReadQuantity(spec.Child("min"), variable->unit);
+        variable->lower = read("min");
         variable->bound_source = "config";
       }
       if (spec.Has("max")) {
-        variable->upper = ReadQuantity(spec.Child("max"), variable->unit);
+        variable->upper = read("max");
         variable->bound_source = "config";
       }
       if (!(variable->lower < variable->upper)) throw spec.Error("", "min must be below max");
@@ -115,7 +176,8 @@ void ApplyGeneralKeys(const ConfigNode& node, const model::Plant& plant, Maneuve
       if (si == "rad/s") si = "rad/s";
       if (si == "m/s") si = "m/s";
       const ConfigNode value = derivatives->Child(name);
-      row->commanded = value.IsScalar() ? value.As<double>() : ReadQuantity(value, si);
+      row->commanded =
+          CheckMagnitude(*derivatives, name, value.IsScalar() ? value.As<double>() : ReadQuantity(value, si), si);
     }
   }
   if (auto excluded = node.OptionalChild("exclude_derivatives")) {
@@ -144,26 +206,29 @@ Maneuver ReadManeuver(const ConfigNode& node, const model::Plant& plant) {
       node.GetChoice("kind", {"hover", "straight", "turn", "general"}, "general");
   Maneuver m;
   try {
-    const double psi = ReadQuantity(node, "psi", "rad", 0.0);
+    const double psi =
+        ReadBoundedQuantity(node, "psi", "rad", 0.0, -kMaxHeading_rad, kMaxHeading_rad, "a heading, one turn either way");
     if (kind == "hover") {
       m = MakeHoverManeuver(plant, psi);
     } else if (kind == "straight") {
       double forward = 0.0, climb = 0.0;
       if (node.Has("flight_path_angle") || node.Has("speed")) {
-        const double speed = ReadQuantity(node, "speed", "m/s", 0.0);
-        const double gamma = ReadQuantity(node, "flight_path_angle", "rad", 0.0);
+        const double speed = ReadSpeed(node, "speed", 0.0);
+        const double gamma = ReadBoundedQuantity(node, "flight_path_angle", "rad", 0.0, -std::numbers::pi / 2,
+                                                 std::numbers::pi / 2, "straight down to straight up");
         forward = speed * std::cos(gamma);
         climb = speed * std::sin(gamma);
       } else {
-        forward = ReadQuantity(node, "forward", "m/s", 0.0);
-        climb = ReadQuantity(node, "climb", "m/s", 0.0);
+        forward = ReadSpeed(node, "forward", 0.0);
+        climb = ReadSpeed(node, "climb", 0.0);
       }
-      const double right = ReadQuantity(node, "right", "m/s", 0.0);
+      const double right = ReadSpeed(node, "right", 0.0);
       m = MakeStraightManeuver(plant, forward, right, climb, psi);
     } else if (kind == "turn") {
-      const double speed = ReadQuantity(node.Child("speed"), "m/s");
-      const double rate = ReadQuantity(node.Child("turn_rate"), "rad/s");
-      const double climb = ReadQuantity(node, "climb", "m/s", 0.0);
+      const double speed = ReadSpeed(node, "speed", std::nullopt);
+      const double rate = ReadBoundedQuantity(node, "turn_rate", "rad/s", std::nullopt, -kMaxTurnRate_rad_s,
+                                              kMaxTurnRate_rad_s, "at most a turn per second");
+      const double climb = ReadSpeed(node, "climb", 0.0);
       m = MakeTurnManeuver(plant, speed, rate, climb, psi);
     } else {
       m = MakeGeneralManeuver(plant);
@@ -188,7 +253,8 @@ Maneuver ReadManeuver(const ConfigNode& node, const model::Plant& plant) {
                                        "throttle within the input limits");
     } else if (kind != "general") {
       omega.fixed = true;
-      omega.value = ReadQuantity(node, "rotor_speed", "rad/s", omega.value);
+      omega.value = ReadBoundedQuantity(node, "rotor_speed", "rad/s", omega.value, 1e-3, kMaxRotorSpeed_rad_s,
+                                        "a rotor turning forward");
     }
   } else if (rotor == "throttle_held") {
     throw node.Error("rotor",
@@ -197,7 +263,7 @@ Maneuver ReadManeuver(const ConfigNode& node, const model::Plant& plant) {
   if (node.Has("altitude")) {
     if (roles.position[2] < 0) throw node.Error("altitude", "the model has no NED down position");
     m.Variable(plant.states()[static_cast<std::size_t>(roles.position[2])].name).value =
-        -ReadQuantity(node.Child("altitude"), "m");
+        -ReadAltitude(node, "altitude");
   }
   ApplyGeneralKeys(node, plant, m);
   if (node.Has("description")) m.description = node.Get<std::string>("description");
@@ -231,9 +297,9 @@ TrimSetup ReadTrimSetup(const ConfigNode& trim_node, const model::Plant& plant) 
       if (setup.points.empty()) throw schedule.Error("points", "the schedule has no point");
     } else {
       const ConfigNode circle = schedule.Child("circle");
-      const double center_forward = ReadQuantity(circle.Child("center_forward"), "m/s");
-      const double center_climb = ReadQuantity(circle, "center_climb", "m/s", 0.0);
-      const double radius = ReadQuantity(circle.Child("radius"), "m/s");
+      const double center_forward = ReadSpeed(circle, "center_forward", std::nullopt);
+      const double center_climb = ReadSpeed(circle, "center_climb", 0.0);
+      const double radius = ReadSpeed(circle, "radius", std::nullopt);
       const int count = circle.Get<int>("count", 12);
       if (count < 1 || count > 1000) throw circle.Error("count", "expected 1..1000 points");
       if (!(radius > 0.0)) throw circle.Error("radius", "expected a radius > 0");
@@ -241,7 +307,7 @@ TrimSetup ReadTrimSetup(const ConfigNode& trim_node, const model::Plant& plant) 
       if (circle.Has("altitude")) {
         const int z = plant.states().Find("z");
         if (z < 0) throw circle.Error("altitude", "the model has no NED down position z");
-        const double altitude_m = ReadQuantity(circle.Child("altitude"), "m");
+        const double altitude_m = ReadAltitude(circle, "altitude");
         for (auto& point : setup.points) point.Variable("z").value = -altitude_m;
       }
     }

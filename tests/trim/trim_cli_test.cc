@@ -67,6 +67,20 @@ TEST(TrimCli, BadUnitIsBadInput) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(TrimCli, AbsurdSpeedAndUndergroundAltitudeAreBadInputNotNumericalFailures) {
+  const std::string folder = MakeTempDir("trim_cli_absurd");
+  for (const char* maneuver : {"{kind: straight, forward: 1e308}", "{kind: hover, altitude: -10}"}) {
+    WriteText(folder + "/bad.yaml", std::string("model: {params: xcell60}\ntrim:\n  maneuver: ") + maneuver + "\n");
+    const CliResult result = RunCli({"trim", "--config", folder + "/bad.yaml", "--out", folder});
+    EXPECT_EQ(result.exit_code, 2) << maneuver << result.out << result.err;
+    EXPECT_NE(result.err.find("bad.yaml:3"), std::string::npos) << result.err;
+    // No solver ran: nothing of Ceres or NLopt on the terminal.
+    EXPECT_EQ(result.err.find("ceres"), std::string::npos) << result.err;
+    EXPECT_EQ(result.err.find("stage"), std::string::npos) << result.err;
+  }
+  std::filesystem::remove_all(folder);
+}
+
 TEST(TrimCli, MisspeltKeyIsBadInput) {
   const std::string folder = MakeTempDir("trim_cli_key");
   WriteText(folder + "/bad.yaml",

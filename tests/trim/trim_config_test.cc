@@ -77,6 +77,49 @@ TEST(TrimConfig, BadInputNamesKeyAndLine) {
   expect_error("maneuver: {kind: hover, colour: red}\n", "bad.yaml:1");
 }
 
+TEST(TrimConfig, AbsurdManeuverValuesAreInputErrorsAtTheirKey) {
+  const auto plant = MakeToyPlant();
+  auto expect_error = [&plant](const std::string& text, const std::string& key, const std::string& expected) {
+    const ConfigNode node = ConfigNode::Parse(text, "bad.yaml");
+    try {
+      trim::ReadTrimSetup(node, plant);
+      ADD_FAILURE() << "no error for: " << text;
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.file(), "bad.yaml") << text;
+      EXPECT_EQ(error.line(), 1) << text;
+      EXPECT_EQ(error.key(), key) << error.what();
+      EXPECT_NE(std::string(error.what()).find(expected), std::string::npos) << error.what();
+    }
+  };
+  expect_error("maneuver: {kind: straight, forward: 1e308}\n", "maneuver.forward", "-200 to 200 m/s");
+  expect_error("maneuver: {kind: straight, forward: {value: 1e300, unit: kn}}\n", "maneuver.forward", "m/s");
+  expect_error("maneuver: {kind: straight, climb: -1e9}\n", "maneuver.climb", "m/s");
+  expect_error("maneuver: {kind: straight, right: 500}\n", "maneuver.right", "m/s");
+  expect_error("maneuver: {kind: straight, speed: 1e5}\n", "maneuver.speed", "m/s");
+  expect_error("maneuver: {kind: straight, speed: 10, flight_path_angle: 4}\n", "maneuver.flight_path_angle",
+               "rad");
+  expect_error("maneuver: {kind: turn, speed: 10, turn_rate: 1e10}\n", "maneuver.turn_rate", "rad/s");
+  expect_error("maneuver: {kind: hover, psi: 1e20}\n", "maneuver.psi", "rad");
+  expect_error("maneuver: {kind: hover, altitude: -10}\n", "maneuver.altitude", "underground");
+  expect_error("maneuver: {kind: hover, altitude: {value: -1, unit: ft}}\n", "maneuver.altitude", "underground");
+  expect_error("maneuver: {kind: hover, altitude: 1e9}\n", "maneuver.altitude", "m");
+  expect_error("maneuver: {kind: hover, rotor_speed: -5}\n", "maneuver.rotor_speed", "rad/s");
+  expect_error("maneuver: {kind: hover, fixed: {u: 1e308}}\n", "maneuver.fixed.u", "magnitude");
+  expect_error("maneuver: {kind: hover, free: {U_col: {guess: 1e300}}}\n", "maneuver.free.U_col.guess",
+               "magnitude");
+  expect_error("maneuver: {kind: general, fixed: {u: 0, v: 0, w: 0}, derivatives: {x: 1e300}}\n",
+               "maneuver.derivatives.x", "magnitude");
+  expect_error("schedule: {circle: {center_forward: 1e308, radius: 1}}\n", "schedule.circle.center_forward", "m/s");
+  expect_error("schedule: {circle: {center_forward: 5, radius: 1, altitude: -3}}\n", "schedule.circle.altitude",
+               "underground");
+  // Ordinary values still pass.
+  const ConfigNode fine = ConfigNode::Parse(
+      "maneuver: {kind: straight, forward: {value: 100, unit: kn}, climb: -5, psi: {value: -180, unit: deg}, "
+      "altitude: 0}\n",
+      "ok.yaml");
+  EXPECT_NO_THROW(trim::ReadTrimSetup(fine, plant));
+}
+
 struct ExampleCase {
   const char* file;
   bool feasible;
