@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace heliadapt::design {
 namespace {
@@ -85,6 +85,64 @@ class Reader {
 
  private:
   std::string file_;
+};
+
+/// A SAX consumer that builds nothing and keeps the first error, where it was found and the
+/// key path of the value being read then (e.g. "points[0].matrices.K.values[0][1]").
+class JsonErrorFinder : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  bool null() override { return Value(); }
+  bool boolean(bool) override { return Value(); }
+  bool number_integer(number_integer_t) override { return Value(); }
+  bool number_unsigned(number_unsigned_t) override { return Value(); }
+  bool number_float(number_float_t, const string_t&) override { return Value(); }
+  bool string(string_t&) override { return Value(); }
+  bool binary(binary_t&) override { return Value(); }
+  bool start_object(std::size_t) override { return Open(false); }
+  bool key(string_t& name) override {
+    stack_.back().key = name;
+    return true;
+  }
+  bool end_object() override { return Close(); }
+  bool start_array(std::size_t) override { return Open(true); }
+  bool end_array() override { return Close(); }
+  bool parse_error(std::size_t byte, const std::string& last_token, const nlohmann::json::exception& error) override {
+    position = byte;
+    problem = error.what();
+    if (!last_token.empty() && problem.find(last_token) == std::string::npos) problem += " at '" + last_token + "'";
+    for (const Frame& frame : stack_) {
+      if (frame.is_array) {
+        path += "[" + std::to_string(frame.index) + "]";
+      } else if (!frame.key.empty()) {
+        path += (path.empty() ? "" : ".") + frame.key;
+      }
+    }
+    return false;
+  }
+
+  std::string problem;
+  std::size_t position = 0;  ///< bytes read when the error was found
+  std::string path;          ///< dotted key path of the value being read
+
+ private:
+  struct Frame {
+    bool is_array = false;
+    std::size_t index = 0;
+    std::string key;
+  };
+  bool Value() {
+    if (!stack_.empty() && stack_.back().is_array) ++stack_.back().index;
+    return true;
+  }
+  bool Open(bool is_array) {
+    stack_.push_back({is_array, 0, ""});
+    return true;
+  }
+  bool Close() {
+    stack_.pop_back();
+    return Value();
+  }
+  std::vector<Frame> stack_;
 };
 
 void CheckNames(const SignalLayout& actual, const std::vector<std::string>& expected, const std::string& key,
@@ -248,31 +306,52 @@ GainFile GainFileFromJson(const nlohmann::json& json, const std::string& label) 
 }
 
 GainFile LoadGainFile(const std::filesystem::path& path) {
-  std::ifstream stream(path);
-  if (!stream) throw InputError(path.string(), 0, "", "cannot read the gain file");
+  const std::string label = path.string();
+  const std::string text = ReadInputFile(path, "gain file", kMaxGainFileBytes);
+  // A SAX pass first: nlohmann's DOM parser reports a number beyond double's range (1e400) as
+  // out_of_range without its position; the SAX interface hands every error over with it.
+  JsonErrorFinder finder;
+  if (!nlohmann::json::sax_parse(text, &finder)) {
+    const auto end = text.begin() + static_cast<std::ptrdiff_t>(std::min(finder.position, text.size()));
+    const int line = 1 + static_cast<int>(std::count(text.begin(), end, '\n'));
+    throw InputError(label, line, finder.path, "not valid JSON: " + finder.problem);
+  }
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(stream);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(path.string(), 0, "", std::string("not valid JSON: ") + error.what());
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(label, 0, "", std::string("not valid JSON: ") + error.what());
   }
-  return GainFileFromJson(json, path.string());
+  try {
+    return GainFileFromJson(json, label);
+  } catch (const nlohmann::json::exception& error) {
+    // Every field is type-checked before it is read; this names what slipped through.
+    throw InputError(label, 0, "", std::string("unexpected content: ") + error.what());
+  }
 }
 
 void CheckGainFileMatches(const GainFile& file, const GainFileExpectation& expected, const std::string& label) {
   if (!expected.kind.empty() && file.kind != expected.kind)
     throw InputError(label, 0, "kind", "is '" + file.kind + "', '" + expected.kind + "' expected");
-  if (!expected.model_kind.empty() && file.model.value("kind", "") != expected.model_kind)
+  // file.model is an object whose "kind" is text (GainFileFromJson checked both).
+  const std::string model_kind = file.model.at("kind").get<std::string>();
+  if (!expected.model_kind.empty() && model_kind != expected.model_kind)
     throw InputError(label, 0, "model.kind",
-                     "designed for a '" + file.model.value("kind", "") + "' model, loading for a '" +
-                         expected.model_kind + "' model");
+                     "designed for a '" + model_kind + "' model, loading for a '" + expected.model_kind + "' model");
   if (expected.parameter_sha256) {
-    const auto provenance = file.model.value("provenance", nlohmann::json::object());
-    const std::string sha = provenance.is_object() ? provenance.value("sha256", "") : "";
+    const nlohmann::json provenance = file.model.value("provenance", nlohmann::json::object());
+    if (!provenance.is_object()) throw InputError(label, 0, "model.provenance", "must be an object {file, sha256, ...}");
+    const auto text = [&](const char* key) -> std::string {
+      if (!provenance.contains(key)) return "?";
+      if (!provenance[key].is_string())
+        throw InputError(label, 0, std::string("model.provenance.") + key, "must be text, found " + provenance[key].dump());
+      return provenance[key].get<std::string>();
+    };
+    const std::string sha = text("sha256");
     if (sha != *expected.parameter_sha256)
       throw InputError(label, 0, "model.provenance.sha256",
-                       "the gains were designed for parameter file " + provenance.value("file", std::string("?")) +
-                           " (sha256 " + sha + "), not for the plant's (sha256 " + *expected.parameter_sha256 + ")");
+                       "the gains were designed for parameter file " + text("file") + " (sha256 " + sha +
+                           "), not for the plant's (sha256 " + *expected.parameter_sha256 + ")");
   }
   for (std::size_t k = 0; k < file.points.size(); ++k) {
     const std::string base = "points[" + std::to_string(k) + "].";

@@ -72,6 +72,12 @@ void WriteGainFile(const std::filesystem::path& path, const GainFile& file);
 /// unique, all numbers finite, schedule values increasing). Throws InputError(file, 0, key,
 /// problem) naming the JSON key path.
 GainFile GainFileFromJson(const nlohmann::json& json, const std::string& file_label);
+/// Largest gain file read: 64 MiB (a schedule of a thousand points of 30-state designs is a
+/// few MiB).
+inline constexpr std::size_t kMaxGainFileBytes = std::size_t{64} << 20;
+/// Reads and validates a gain file. Every problem is an InputError naming the file (and the
+/// line for JSON syntax or a number beyond double's range, the key for content): also a
+/// folder, a device or a file over kMaxGainFileBytes; no exception of the JSON library escapes.
 GainFile LoadGainFile(const std::filesystem::path& path);
 
 /// What a loader requires of a file (empty fields are not checked).

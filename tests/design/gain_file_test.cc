@@ -105,6 +105,76 @@ TEST(GainFile, RefusesAnotherPlant) {
   EXPECT_THROW(CheckGainFileMatches(file, expected, "f.json"), InputError);
 }
 
+/// The InputError LoadGainFile(path) throws; any other exception fails the test.
+InputError LoadError(const std::filesystem::path& path) {
+  try {
+    LoadGainFile(path);
+  } catch (const InputError& error) {
+    return error;
+  } catch (const std::exception& error) {
+    ADD_FAILURE() << "a raw exception left the loader: " << error.what();
+    return InputError("", 0, "", "");
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return InputError("", 0, "", "");
+}
+
+TEST(GainFile, HostileFilesGiveInputErrorsNamingFileAndKey) {
+  const std::string folder = testing::MakeTempDir("gains_hostile");
+  const auto path = std::filesystem::path(folder) / "gains.json";
+  const std::string good = GainFileToJson(MakeFile()).dump(2);
+
+  // A number beyond double's range: JSON allows it, nlohmann refuses it with out_of_range.
+  std::string text = good;
+  const std::string gain = "-0.5";
+  ASSERT_NE(text.find(gain), std::string::npos);
+  text.replace(text.find(gain), gain.size(), "1e400");
+  testing::WriteText(path.string(), text);
+  InputError error = LoadError(path);
+  EXPECT_EQ(error.file(), path.string());
+  EXPECT_NE(error.problem().find("1e400"), std::string::npos) << error.what();
+  EXPECT_GT(error.line(), 1) << error.what();
+  EXPECT_EQ(error.key(), "points[0].matrices.K.values[0][0]") << error.what();
+
+  // A numeric sha256 (and kind) where text belongs: the checks against the plant name the key.
+  nlohmann::json json = GainFileToJson(MakeFile());
+  json["model"]["provenance"]["sha256"] = 12345;
+  const GainFile numeric_sha = GainFileFromJson(json, "f.json");
+  GainFileExpectation expected;
+  expected.parameter_sha256 = "abc";
+  expected.model_kind = "helicopter";
+  try {
+    CheckGainFileMatches(numeric_sha, expected, "f.json");
+    ADD_FAILURE() << "a numeric sha256 passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "model.provenance.sha256");
+    EXPECT_NE(e.problem().find("text"), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "raw exception: " << e.what();
+  }
+  json = GainFileToJson(MakeFile());
+  json["model"]["provenance"] = "x.yaml";
+  try {
+    CheckGainFileMatches(GainFileFromJson(json, "f.json"), expected, "f.json");
+    ADD_FAILURE() << "a provenance that is not an object passed";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "model.provenance");
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "raw exception: " << e.what();
+  }
+
+  // A folder, a device and an empty file.
+  error = LoadError(folder);
+  EXPECT_EQ(error.file(), folder);
+  EXPECT_NE(error.problem().find("folder"), std::string::npos) << error.what();
+  error = LoadError("/dev/zero");
+  EXPECT_NE(error.problem().find("not a regular file"), std::string::npos) << error.what();
+  testing::WriteText(path.string(), "");
+  error = LoadError(path);
+  EXPECT_NE(error.problem().find("JSON"), std::string::npos) << error.what();
+  std::filesystem::remove_all(folder);
+}
+
 TEST(GainFile, ScheduleInterpolatesLinearlyAndClamps) {
   GainFile file = MakeFile();
   file.schedule = GainSchedule{"point_index", "1", "linear"};
