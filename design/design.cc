@@ -244,7 +244,7 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
   for (auto failure : analysis.summary.failures) {
     // kNotCoprime of the uncompensated T W_p is not fatal here: the MFD that matters is the
     // compensated one below, and a hidden mode shows up in the closed-loop verification.
-    if (failure == Term::kNotCoprime) out->report["warnings"].push_back(analysis.summary.message);
+    if (failure == Term::kNotCoprime) out->warnings.push_back(analysis.summary.message);
     if (failure == Term::kNotControllable || failure == Term::kNotSquare ||
         failure == Term::kInputRankDeficient || failure == Term::kInvalidOptions || failure == Term::kInteractorMissing)
       return fail(mfd::TerminationName(failure), analysis.summary.message);
@@ -265,7 +265,7 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
   const mfd::MfdChecks checks = mfd::CheckMfd(mfd, plant.A, plant.B, plant.C, plant.D, o.mfd);
   if (!mfd_summary.ok() && mfd_summary.termination != Term::kRankDecisionNearTolerance)
     return fail(mfd::TerminationName(mfd_summary.termination), mfd_summary.message);
-  if (!checks.coprime) out->report["warnings"].push_back("compensated MFD: coprimeness margin " + std::to_string(checks.coprimeness_margin));
+  if (!checks.coprime) out->warnings.push_back("compensated MFD: coprimeness margin " + std::to_string(checks.coprimeness_margin));
   const OutputStructure structure = AnalyseOutputs(plant.A, plant.B, plant.C);
   if (!structure.ok) return fail("singular_Kp_bar", structure.message);
   const Eigen::VectorXcd zeros = TransmissionZeros(plant.A, plant.B, plant.C, structure);
@@ -388,6 +388,19 @@ void DesignBezoutPoint(const linearize::LinearModel& model, const DesignOptions&
     return fail("pole_error", "closed-loop poles are off by " + std::to_string(check.max_pole_error) + " (relative)");
   if (check.model_match_error > o.max_model_match_error)
     return fail("model_mismatch", "closed loop differs from W_m by " + std::to_string(check.model_match_error));
+  // Passed, but only because the configuration relaxed a check: say so.
+  const BezoutDesignOptions defaults;
+  auto relaxed = [out](const char* key, const char* what, double measured, double limit, double default_limit) {
+    if (!(measured > default_limit)) return;
+    std::ostringstream warning;
+    warning << what << " " << measured << " exceeds the default check " << default_limit << " (relative); it passed "
+            << "only because design.bezout." << key << " = " << limit << " relaxes the check";
+    out->warnings.push_back(warning.str());
+  };
+  relaxed("max_pole_error", "closed-loop pole error", check.max_pole_error, o.max_pole_error,
+          defaults.max_pole_error);
+  relaxed("max_model_match_error", "model match error", check.model_match_error, o.max_model_match_error,
+          defaults.max_model_match_error);
 }
 
 }  // namespace
@@ -574,6 +587,8 @@ PointDesign DesignPoint(const linearize::LinearModel& model, const DesignOptions
   FillTrim(model, &out.point);
   out.report["ok"] = out.ok;
   if (!out.ok) out.report["failure"] = {{"reason", out.failure}, {"message", out.message}};
+  out.report["warnings"] = out.warnings;
+  for (const std::string& warning : out.warnings) out.summary += "\nwarning: " + warning;
   return out;
 }
 

@@ -136,7 +136,11 @@ struct PointDesign {
   /// design.json fields: bezout_residual, poles_requested, poles_achieved, max_pole_error,
   /// model_match_error, lq: {K, P_residual}, and details per kind.
   nlohmann::json report = nlohmann::json::object();
-  std::string summary;  ///< one line for humans
+  /// A design that passed with a caveat: a verification check relaxed by the configuration
+  /// that the default would have failed, an uncompensated plant that is not coprime. In
+  /// report["warnings"] and one "warning: ..." line each at the end of `summary`.
+  std::vector<std::string> warnings;
+  std::string summary;  ///< for humans: the solver's brief report and the verification
 };
 
 /// Designs one point. Never throws on a numerical failure (ok = false, failure, message).

@@ -179,6 +179,34 @@ TEST(DesignCli, StateSpaceFormulationGivesTheSameControllers) {
   std::filesystem::remove_all(out);
 }
 
+// The task-3 servo example relaxes the pole check to 1.0 (its pole error is 0.28): it passes,
+// and says so in its summary and report instead of a plain "solved".
+TEST(DesignCli, ARelaxedVerificationThatWasNeededIsAWarning) {
+  const std::string out = MakeTempDir("design_relaxed");
+  const auto result =
+      RunCli({"design", "--config", SourcePath("examples/design_bezout_task3_servos.yaml"), "--out", out});
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const nlohmann::json report = ReadReport(out);
+  const double pole_error = report["max_pole_error"].get<double>();
+  ASSERT_GT(pole_error, 1e-5);  // above the default check: the warning is due
+  ASSERT_TRUE(report.contains("warnings")) << report.dump(1);
+  // Both checks were relaxed and both were needed (model match 5.6e-5 > 1e-6).
+  ASSERT_EQ(report["warnings"].size(), 2u) << report["warnings"].dump();
+  const std::string warnings = report["warnings"].dump();
+  EXPECT_NE(warnings.find("max_pole_error"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("1e-05"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("max_model_match_error"), std::string::npos) << warnings;
+  EXPECT_NE(result.out.find("warning: "), std::string::npos) << result.out;
+  // A design within the default checks has no warning.
+  const std::string hover = out + "/hover";
+  std::filesystem::create_directories(hover);
+  const auto clean = RunCli({"design", "--config", SourcePath("examples/design_bezout_hover.yaml"), "--out", hover});
+  ASSERT_EQ(clean.exit_code, 0) << clean.out << clean.err;
+  EXPECT_TRUE(ReadReport(hover)["warnings"].empty());
+  EXPECT_EQ(clean.out.find("warning: "), std::string::npos) << clean.out;
+  std::filesystem::remove_all(out);
+}
+
 // z = [p, q, r, w, Omega] at hover has transmission zeros at the origin (method.md step 5):
 // with a stability margin the Bezout design is refused with exit 3 and the reason.
 TEST(DesignCli, NonMinimumPhaseOutputsExitThreeNamingTheReason) {
