@@ -22,6 +22,25 @@ using internal::Clock;
 using internal::SecondsSince;
 using internal::ZeroIfEmpty;
 
+std::string PostcompensatorProblem(int num_outputs, int num_inputs, const Eigen::MatrixXd& postcompensator) {
+  const std::string inputs = std::to_string(num_inputs) + " inputs";
+  if (postcompensator.size() == 0) {
+    if (num_outputs == num_inputs) return "";
+    return std::to_string(num_outputs) + " outputs for " + inputs +
+           " and no postcompensator T: give one row of T (a postcompensator entry) per input, or as many outputs as "
+           "inputs";
+  }
+  if (postcompensator.cols() != num_outputs) {
+    return "T has " + std::to_string(postcompensator.cols()) + " columns for " + std::to_string(num_outputs) +
+           " outputs";
+  }
+  if (postcompensator.rows() != num_inputs) {
+    return "T has " + std::to_string(postcompensator.rows()) + " rows for " + inputs + ": z = T y must have one " +
+           "entry per input";
+  }
+  return "";
+}
+
 MfdAnalysis AnalyzeLinearModel(const linearize::LinearModel& model, const Eigen::MatrixXd& postcompensator,
                                const MfdOptions& options) {
   MfdAnalysis analysis;
@@ -43,22 +62,14 @@ MfdAnalysis AnalyzeLinearModel(const linearize::LinearModel& model, const Eigen:
   }
 
   const auto start = Clock::now();
-  if (postcompensator.size() == 0) {
-    if (p != m) {
-      AddFailure(&summary, MfdTermination::kNotSquare,
-                 std::to_string(p) + " outputs for " + std::to_string(m) + " inputs and no postcompensator T");
-      return analysis;
-    }
-    analysis.postcompensator = Eigen::MatrixXd::Identity(p, p);
-  } else {
+  if (postcompensator.size() != 0) {
     HELIADAPT_CHECK(postcompensator.cols() == p, "postcompensator T needs one column per output");
-    analysis.postcompensator = postcompensator;
-    if (postcompensator.rows() != m) {
-      AddFailure(&summary, MfdTermination::kNotSquare,
-                 "T has " + std::to_string(postcompensator.rows()) + " rows for " + std::to_string(m) + " inputs");
-      return analysis;
-    }
   }
+  if (const std::string problem = PostcompensatorProblem(p, m, postcompensator); !problem.empty()) {
+    AddFailure(&summary, MfdTermination::kNotSquare, problem);
+    return analysis;
+  }
+  analysis.postcompensator = postcompensator.size() == 0 ? Eigen::MatrixXd::Identity(p, p) : postcompensator;
   const Eigen::MatrixXd& T = analysis.postcompensator;
   const Eigen::MatrixXd TC = T * model.C;
   const Eigen::MatrixXd TD = T * D;

@@ -282,6 +282,14 @@ linearize::LinearModel CompensatedModel(const linearize::LinearModel& model,
 ZeroSet TransmissionZeros(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                           const Eigen::MatrixXd& C, const Eigen::MatrixXd& D);
 
+/// Empty when z = T y can be square for a model with `num_outputs` outputs and `num_inputs`
+/// inputs: without T (empty) the counts must be equal, with T it needs one row per input (and
+/// one column per output). Otherwise what is wrong, e.g. "10 outputs for 5 inputs and no
+/// postcompensator T: give one row of T (a postcompensator entry) per input". This is a
+/// property of the configuration, so callers that read one report it as an input error before
+/// the analysis (which reports it as kNotSquare).
+std::string PostcompensatorProblem(int num_outputs, int num_inputs, const Eigen::MatrixXd& postcompensator);
+
 /// The full analysis: MFD of `model`, checks, and for z = T y (T = `postcompensator`,
 /// m x p; empty means identity, allowed only when p == m): relative degrees, interactor,
 /// W_c, K_p-bar and transmission zeros. Failures are recorded in the summary, never thrown.

@@ -71,6 +71,11 @@ MfdStage AnalyzeMfd(const ScenarioConfig& config, const OperatingModel& nominal)
     stage.postcompensator = config.mfd.postcompensator.Matrix(model.outputs);
     stage.z_names = config.mfd.postcompensator.Names();
   }
+  // A T that cannot make z = T y square is the configuration's error, not a numerical one.
+  if (const std::string problem = mfd::PostcompensatorProblem(model.num_outputs(), model.num_inputs(), stage.postcompensator);
+      !problem.empty()) {
+    throw config.mfd.postcompensator_location.Error(problem);
+  }
   stage.analysis = mfd::AnalyzeLinearModel(model, stage.postcompensator, config.mfd.options);
   stage.square = stage.analysis.postcompensator.size() > 0;
   for (const auto failure : stage.analysis.summary.failures) stage.failures.push_back(mfd::TerminationName(failure));

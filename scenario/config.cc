@@ -76,6 +76,7 @@ MfdSection ReadMfdSection(const ConfigNode& node) {
     options.grid_high_factor = grid->GetInRange("high_factor", options.grid_high_factor, 1e-12, 1e12, "> low_factor");
   }
   if (const std::string problem = options.Validate(); !problem.empty()) throw node.Error("", problem);
+  section.postcompensator_location = node.Location("postcompensator");
   if (const auto post = node.OptionalChild("postcompensator")) section.postcompensator = ReadPostcompensator(*post);
   if (const auto box = node.OptionalChild("uncertainty_box")) {
     section.uncertainty_box = ReadUncertaintyBox(*box);
@@ -455,6 +456,7 @@ ScenarioConfig ReadScenarioConfig(const ConfigNode& config, const ReadOptions& o
     operating.trim = trim::ReadTrimSetup(config.Child("trim"), *read.design_plant);
     read.operating = operating;
   }
+  read.mfd.postcompensator_location = {config.file(), 0, "mfd.postcompensator"};
   if (const auto mfd = config.OptionalChild("mfd")) read.mfd = ReadMfdSection(*mfd);
   if (const auto design = config.OptionalChild("design")) read.design = ReadDesignSection(*design, *read.design_plant);
 

@@ -79,6 +79,9 @@ struct MfdSection {
   /// uncertainty_box: {PARAMETER: relative half-width} (at most 8 parameters).
   std::vector<std::pair<std::string, double>> uncertainty_box;
   ConfigLocation box_location;
+  /// Where a postcompensator that does not make z = T y square is reported: mfd.postcompensator,
+  /// or the `mfd:` section (or the file) when there is none.
+  ConfigLocation postcompensator_location;
 };
 
 /// `design:` of `heliadapt design`.

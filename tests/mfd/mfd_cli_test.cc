@@ -40,20 +40,29 @@ TEST(MfdCliTest, UnknownOutputInPostcompensatorIsBadInput) {
   EXPECT_NE((result.out + result.err).find("qq"), std::string::npos);
 }
 
-TEST(MfdCliTest, NonSquareWithoutPostcompensatorIsNamedNumericalFailure) {
-  // The default outputs (all measured states that remain) outnumber the 5 inputs.
+TEST(MfdCliTest, MoreOutputsThanInputsWithoutPostcompensatorIsBadInputNamingTheKey) {
+  // The default outputs (all measured states that remain, 10 here) outnumber the 5 inputs.
   const std::string dir = MakeTempDir("mfd_cli_square");
   WriteText(dir + "/config.yaml", std::string(kOperatingPoint));
-  const CliResult result = RunCli({"mfd", "--config", dir + "/config.yaml", "--out", dir});
-  EXPECT_EQ(result.exit_code, 3) << result.out << result.err;
-  const nlohmann::json report = ReadReport(dir);
+  CliResult result = RunCli({"mfd", "--config", dir + "/config.yaml", "--out", dir});
+  EXPECT_EQ(result.exit_code, 2) << result.out << result.err;
+  EXPECT_NE(result.err.find("mfd.postcompensator"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("10 outputs for 5 inputs"), std::string::npos) << result.err;
+  EXPECT_EQ(result.err.find("not_square: not_square"), std::string::npos) << result.err;
+  nlohmann::json report = ReadReport(dir);
   EXPECT_FALSE(report["ok"].get<bool>());
-  EXPECT_EQ(report["error"]["reason"], "not_square");
-  // The MFD itself is still reported.
-  for (const char* key : {"controllability_indices", "observability_index", "Rp", "Zp", "reconstruction_residual",
-                          "det_Rp_vs_charpoly_rel_err"}) {
-    EXPECT_TRUE(report.contains(key)) << key;
-  }
+  EXPECT_EQ(report["error"]["kind"], "input");
+  // With an `mfd:` section but no postcompensator the message points into that section.
+  WriteText(dir + "/config.yaml", std::string(kOperatingPoint) + "mfd: {precompensator_pole: 2.0}\n");
+  result = RunCli({"mfd", "--config", dir + "/config.yaml", "--out", dir});
+  EXPECT_EQ(result.exit_code, 2) << result.out << result.err;
+  EXPECT_NE(result.err.find("config.yaml:8"), std::string::npos) << result.err;
+  // A postcompensator with the wrong number of rows is named too.
+  WriteText(dir + "/config.yaml", std::string(kOperatingPoint) + "mfd:\n  postcompensator: [p, q, r]\n");
+  result = RunCli({"mfd", "--config", dir + "/config.yaml", "--out", dir});
+  EXPECT_EQ(result.exit_code, 2) << result.out << result.err;
+  EXPECT_NE(result.err.find("mfd.postcompensator"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("3 rows for 5 inputs"), std::string::npos) << result.err;
 }
 
 TEST(MfdCliTest, HoverRatesOnlyIsNotMinimumPhase) {

@@ -463,5 +463,22 @@ TEST(MfdTest, JsonListsCoefficientsLowestPowerFirst) {
   EXPECT_EQ(json[1][0][1].get<double>(), 0.0);
 }
 
+TEST(MfdTest, PostcompensatorProblemNamesTheCounts) {
+  EXPECT_EQ(PostcompensatorProblem(5, 5, Eigen::MatrixXd()), "");
+  EXPECT_EQ(PostcompensatorProblem(10, 5, Eigen::MatrixXd::Zero(5, 10)), "");
+  const std::string more = PostcompensatorProblem(10, 5, Eigen::MatrixXd());
+  EXPECT_NE(more.find("10 outputs for 5 inputs"), std::string::npos) << more;
+  EXPECT_NE(more.find("postcompensator"), std::string::npos) << more;
+  const std::string rows = PostcompensatorProblem(10, 5, Eigen::MatrixXd::Zero(3, 10));
+  EXPECT_NE(rows.find("3 rows for 5 inputs"), std::string::npos) << rows;
+  // The analysis reports the same words as its not_square failure.
+  const System s = RandomSystem(4, 2, 3, 7);
+  const MfdAnalysis analysis = AnalyzeLinearModel(ToModel(s), Eigen::MatrixXd());
+  ASSERT_FALSE(analysis.summary.failures.empty());
+  EXPECT_EQ(analysis.summary.failures.front(), MfdTermination::kNotSquare);
+  EXPECT_NE(analysis.summary.message.find(PostcompensatorProblem(3, 2, Eigen::MatrixXd())), std::string::npos)
+      << analysis.summary.message;
+}
+
 }  // namespace
 }  // namespace heliadapt::mfd
