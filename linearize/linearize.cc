@@ -44,6 +44,28 @@ std::pair<double, int> ColumnCoupling(const Eigen::MatrixXd& A, const std::vecto
   return {worst, where};
 }
 
+/// Fills summary->equilibrium_residual (worst row) and the warning when the point is not an
+/// equilibrium of the rows that must be at rest (LinearizeSummary::equilibrium_residual).
+void CheckEquilibrium(const PlantJacobian& exact, const std::vector<int>& kept, const SignalLayout& names,
+                      double decoupling_tol, double tolerance, LinearizeSummary* summary) {
+  for (int i : kept) {
+    if (names[i].name == "lambda_f" || ColumnCoupling(exact.A, kept, i).first <= decoupling_tol) continue;
+    const double rate = std::abs(exact.xi_dot[i]);
+    if (rate > summary->equilibrium_residual || (std::isnan(rate) && summary->equilibrium_worst_row.empty())) {
+      summary->equilibrium_residual = rate;
+      summary->equilibrium_worst_row = names[i].name;
+    }
+  }
+  if (!(summary->equilibrium_residual <= tolerance)) {
+    std::ostringstream warning;
+    warning << "the operating point is not an equilibrium: |d" << summary->equilibrium_worst_row << "/dt| = "
+            << summary->equilibrium_residual << " " << names[names.IndexOf(summary->equilibrium_worst_row)].unit
+            << "/s > " << tolerance << " (equilibrium_tolerance); the model describes a moving point "
+            << "(trim it, or check the operating_point)";
+    summary->warnings.push_back(warning.str());
+  }
+}
+
 }  // namespace
 
 std::string LinearizeOptions::Validate() const {
@@ -58,6 +80,7 @@ std::string LinearizeOptions::Validate() const {
   if (!(fd_relative_step > 0.0 && fd_relative_step < 0.1)) return "jacobian_check.relative_step: must be in (0, 0.1)";
   if (!(check_floor >= 0.0)) return "jacobian_check.floor: must be >= 0";
   if (!(check_tolerance > 0.0)) return "jacobian_check.tolerance: must be > 0";
+  if (!(equilibrium_tolerance > 0.0)) return "equilibrium_tolerance: must be > 0";
   for (const auto& output : outputs) {
     if (output.name.empty()) return "outputs: an output has no name";
     if (output.terms.empty()) return "outputs." + output.name + ": no terms";
@@ -252,6 +275,8 @@ LinearizeResult Linearize(const model::Plant& plant, const Eigen::VectorXd& x0, 
     summary.reductions.push_back(entry);
   }
 
+  CheckEquilibrium(exact, kept, names, reduce.decoupling_tol, options.equilibrium_tolerance, &summary);
+
   // Quasi-steady elimination.
   std::vector<int> fast;
   for (const auto& name : reduce.residualize) {
@@ -392,6 +417,9 @@ LinearizeResult Linearize(const model::Plant& plant, const Eigen::VectorXd& x0, 
     }
   }
   summary.eigenvalues = SortedEigenvalues(model.A);
+  for (const auto& value : summary.eigenvalues) {
+    if (value.real() > 1e-8 * std::max(1.0, std::abs(value))) summary.unstable_eigenvalues.push_back(value);
+  }
   summary.time_reduce_s = SecondsSince(start);
   return result;
 }
@@ -406,6 +434,15 @@ std::string LinearizeSummary::BriefReport() const {
         << realization.observable_order << ", minimal " << realization.minimal_order;
   }
   out << "; " << (time_jacobian_s + time_check_s + time_reduce_s) * 1e3 << " ms";
+  if (!unstable_eigenvalues.empty()) {
+    out << "\nopen-loop unstable: " << unstable_eigenvalues.size() << " eigenvalue"
+        << (unstable_eigenvalues.size() > 1 ? "s" : "") << " with Re > 0:";
+    for (const auto& value : unstable_eigenvalues) {
+      out << " " << value.real();
+      if (value.imag() != 0.0) out << (value.imag() > 0 ? "+" : "") << value.imag() << "i";
+    }
+  }
+  for (const std::string& warning : warnings) out << "\nwarning: " << warning;
   return out.str();
 }
 
@@ -466,6 +503,8 @@ LinearizeOptions ReadLinearizeOptions(const ConfigNode& node) {
     options.check_tolerance =
         check->GetInRange("tolerance", options.check_tolerance, 1e-16, 1e3, "a tolerance in [1e-16, 1e3]");
   }
+  options.equilibrium_tolerance = node.GetInRange("equilibrium_tolerance", options.equilibrium_tolerance, 1e-16, 1e6,
+                                                  "a rate in [1e-16, 1e6], SI per row");
   return options;
 }
 
@@ -540,6 +579,10 @@ nlohmann::json LinearizeResultToJson(const LinearizeResult& result, const model:
   if (summary.realization.n > 0) j["realization"] = summary.realization.ToJson();
   j["summary"] = {{"termination", summary.termination},
                   {"message", summary.message},
+                  {"equilibrium_residual", summary.equilibrium_residual},
+                  {"equilibrium_worst_row", summary.equilibrium_worst_row},
+                  {"unstable_eigenvalues", ComplexListToJson(summary.unstable_eigenvalues)},
+                  {"warnings", summary.warnings},
                   {"time_jacobian_s", summary.time_jacobian_s},
                   {"time_check_s", summary.time_check_s},
                   {"time_reduce_s", summary.time_reduce_s},

@@ -60,6 +60,9 @@ struct LinearizeOptions {
   double fd_relative_step = 6.0e-6;         ///< central differences, ~ eps^(1/3)
   double check_floor = 1e-5;                ///< CompareJacobians floor
   double check_tolerance = 1e-4;            ///< jacobian_check_max_rel_err above this fails
+  /// Largest |g(xi0, u0)| (SI per row, LinearizeSummary::equilibrium_residual) of a point still
+  /// called an equilibrium; above it the result carries a warning. Trims reach 1e-10.
+  double equilibrium_tolerance = 1e-6;
   /// Empty when valid, else "field: problem".
   std::string Validate() const;
 };
@@ -90,6 +93,17 @@ struct LinearizeSummary {
   nlohmann::json reductions = nlohmann::json::array();
   RealizationCheck realization;
   std::vector<std::complex<double>> eigenvalues;
+  /// Eigenvalues of A with Re > 1e-8 max(1, |lambda|) (an open-loop unstable point).
+  std::vector<std::complex<double>> unstable_eigenvalues;
+  /// max |g(xi0, u0)| over the rows that must be at rest at an equilibrium (SI of each row's
+  /// rate), and that row. Rows taken: the coordinates kept after the position and fuel drops,
+  /// except those whose column of A is zero in the kept rows (heading in a steady turn,
+  /// feeding nothing back, may drift at a constant rate) and the fuel fraction (it always burns).
+  double equilibrium_residual = 0.0;
+  std::string equilibrium_worst_row;
+  /// Caveats of a model that was still computed: e.g. a point that is not an equilibrium (the
+  /// linear model is then that of a moving point). One "warning: ..." line each in BriefReport().
+  std::vector<std::string> warnings;
   double time_jacobian_s = 0.0;
   double time_check_s = 0.0;
   double time_reduce_s = 0.0;
@@ -118,7 +132,7 @@ std::pair<Eigen::MatrixXd, SignalLayout> OutputMatrix(const SignalLayout& states
 
 /// Reads a `linearize:` section: {reduce: {attitude, position, fuel, decoupling_tol,
 /// residualize, subset, minimal: {mode, tol, balance}}, outputs: [NAME | {name, terms: {...},
-/// unit}], jacobian_check: {relative_step, floor, tolerance}}.
+/// unit}], jacobian_check: {relative_step, floor, tolerance}, equilibrium_tolerance}.
 LinearizeOptions ReadLinearizeOptions(const ConfigNode& node);
 
 /// Reads `operating_point: {state: {NAME: value}, input: {NAME: value}}` (SI; phi/theta/psi in

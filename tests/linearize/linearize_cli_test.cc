@@ -48,6 +48,29 @@ TEST(LinearizeCliTest, ExplicitOperatingPointWithBlendedOutput) {
   std::filesystem::remove_all(folder);
 }
 
+TEST(LinearizeCliTest, NonEquilibriumPointIsFlaggedInReportAndSummary) {
+  const std::string folder = MakeTempDir("linearize_cli_eq");
+  const CliResult result =
+      RunCli({"linearize", "--config", SourcePath("examples/linearize_operating_point.yaml"), "--out", folder});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto report = nlohmann::json::parse(ReadText(folder + "/linearize.json"));
+  EXPECT_GT(report["summary"]["equilibrium_residual"].get<double>(), 1e-3);
+  ASSERT_EQ(report["summary"]["warnings"].size(), 1u);
+  EXPECT_NE(result.out.find("warning: "), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("not an equilibrium"), std::string::npos) << result.out;
+  // The hover helicopter is open-loop unstable: the unstable eigenvalues are listed.
+  EXPECT_FALSE(report["summary"]["unstable_eigenvalues"].empty());
+  // A trim point is an equilibrium: no warning.
+  const CliResult trimmed =
+      RunCli({"linearize", "--config", SourcePath("examples/linearize_hover.yaml"), "--out", folder});
+  ASSERT_EQ(trimmed.exit_code, 0) << trimmed.err;
+  const auto hover = nlohmann::json::parse(ReadText(folder + "/linearize.json"));
+  EXPECT_LT(hover["summary"]["equilibrium_residual"].get<double>(), 1e-8);
+  EXPECT_TRUE(hover["summary"]["warnings"].empty());
+  EXPECT_EQ(trimmed.out.find("warning: "), std::string::npos) << trimmed.out;
+  std::filesystem::remove_all(folder);
+}
+
 TEST(LinearizeCliTest, UnknownOutputIsBadInput) {
   const std::string folder = MakeTempDir("linearize_cli_bad");
   WriteText(folder + "/bad.yaml",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numbers>
 
 #include <Eigen/LU>
 #include <gtest/gtest.h>
@@ -148,6 +149,67 @@ TEST(LinearizeTest, EulerReducedRigidBodyHasKnownEigenvaluesAndNoSpuriousMode) {
   EXPECT_EQ(result.summary.realization.minimal_order, 6);
   EXPECT_LT(result.summary.jacobian_check.max_rel_err, 1e-7);
   EXPECT_LT(result.summary.attitude_kinematics_mismatch, 1e-15);
+}
+
+// ---------------------------------------------------------------- equilibrium and stability
+
+TEST(LinearizeTest, PointThatIsNotAnEquilibriumIsFlaggedWithItsResidual) {
+  // Pendulum at 0.3 rad, at rest, no torque: rate_dot = -k sin(0.3) = -2.899 rad/s^2.
+  const Pendulum pendulum;
+  const auto plant = Wrap(pendulum);
+  const auto result = linearize::Linearize(plant, Eigen::Vector2d(0.3, 0.0), Eigen::VectorXd::Zero(1), {});
+  const auto& s = result.summary;
+  EXPECT_TRUE(s.ok());  // the linear model is still exact at this point
+  EXPECT_NEAR(s.equilibrium_residual, pendulum.params().k * std::sin(0.3), 1e-12);
+  EXPECT_EQ(s.equilibrium_worst_row, "rate");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("not an equilibrium"), std::string::npos) << s.warnings[0];
+  EXPECT_NE(s.BriefReport().find("warning: "), std::string::npos) << s.BriefReport();
+  const nlohmann::json json = linearize::LinearizeResultToJson(result, plant, Eigen::Vector2d(0.3, 0.0),
+                                                               Eigen::VectorXd::Zero(1));
+  EXPECT_NEAR(json["summary"]["equilibrium_residual"].get<double>(), 2.899, 1e-3);
+  EXPECT_EQ(json["summary"]["warnings"].size(), 1u);
+  // With the torque that holds it there the same point is an equilibrium: no warning.
+  const double hold = pendulum.params().k * std::sin(0.3) / (pendulum.params().b + 0.3);
+  const auto held = linearize::Linearize(plant, Eigen::Vector2d(0.3, 0.0), Eigen::VectorXd::Constant(1, hold), {});
+  EXPECT_LT(held.summary.equilibrium_residual, 1e-14);
+  EXPECT_TRUE(held.summary.warnings.empty());
+}
+
+TEST(LinearizeTest, UnstableEigenvaluesAreReported) {
+  // Inverted pendulum (pi, 0): A = [0 1; k, -c], eigenvalue (-c + sqrt(c^2 + 4 k)) / 2 = 2.9385.
+  const Pendulum pendulum;
+  const auto plant = Wrap(pendulum);
+  const auto result =
+      linearize::Linearize(plant, Eigen::Vector2d(std::numbers::pi, 0.0), Eigen::VectorXd::Zero(1), {});
+  const auto& s = result.summary;
+  const double k = pendulum.params().k, c = pendulum.params().c;
+  ASSERT_EQ(s.unstable_eigenvalues.size(), 1u);
+  EXPECT_NEAR(s.unstable_eigenvalues[0].real(), (-c + std::sqrt(c * c + 4 * k)) / 2, 1e-12);
+  EXPECT_TRUE(s.warnings.empty());  // an equilibrium (sin(pi) ~ 1e-16), unstable but exact
+  EXPECT_NE(s.BriefReport().find("unstable"), std::string::npos) << s.BriefReport();
+  const nlohmann::json json =
+      linearize::LinearizeResultToJson(result, plant, Eigen::Vector2d(std::numbers::pi, 0.0), Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(json["summary"]["unstable_eigenvalues"].size(), 1u);
+  // The hanging pendulum has none.
+  EXPECT_TRUE(linearize::Linearize(plant, Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1), {})
+                  .summary.unstable_eigenvalues.empty());
+}
+
+TEST(LinearizeTest, AStateThatFeedsNothingBackMayDriftAtAnEquilibrium) {
+  // s1_dot = -s1 + u, s2_dot = s1 + 1: s2 (like heading in a steady turn) drifts at rate 1 and
+  // feeds nothing back, so (0, 0) is an equilibrium of the dynamics that matter.
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << -1, 0, 1, 0;
+  B << 1, 0;
+  const auto plant = Wrap(AffinePlant(A, B, Eigen::Vector2d(0.0, 1.0)));
+  const auto result = linearize::Linearize(plant, Eigen::Vector2d::Zero(), Eigen::VectorXd::Zero(1), {});
+  EXPECT_EQ(result.summary.equilibrium_residual, 0.0);
+  EXPECT_TRUE(result.summary.warnings.empty());
+  // A constant drive of s1 is not: s1_dot = 0.5.
+  const auto moving = linearize::Linearize(plant, Eigen::Vector2d::Zero(), Eigen::VectorXd::Constant(1, 0.5), {});
+  EXPECT_EQ(moving.summary.equilibrium_residual, 0.5);
+  EXPECT_EQ(moving.summary.equilibrium_worst_row, "s1");
 }
 
 TEST(LinearizeTest, QuaternionCoordinatesCarryTheSpuriousUncontrollableMode) {
