@@ -46,6 +46,10 @@ std::string TraceTable::ToCsv() const {
       if (std::isfinite(row[i])) {
         std::snprintf(number, sizeof number, "%.10g", row[i]);
         text += number;
+      } else {
+        // Spelled as strtod, NumPy, pandas and MATLAB read them; an empty cell would look like
+        // a missing value or shift the columns for some readers.
+        text += std::isnan(row[i]) ? "nan" : row[i] > 0 ? "inf" : "-inf";
       }
     }
     text += "\n";

@@ -24,7 +24,8 @@ class TraceTable {
   /// One whole column.
   std::vector<double> Column(int column) const;
 
-  /// CSV with a header line "name [unit],..."; numbers with 10 significant digits.
+  /// CSV with a header line "name [unit],..."; numbers with 10 significant digits, values
+  /// that are not finite as nan, inf or -inf (a cell never left empty).
   std::string ToCsv() const;
   void WriteCsv(const std::filesystem::path& path) const;
 
