@@ -8,7 +8,7 @@
 # dynamics"). The task-3 scenario therefore flies the servo-free design with a servo lead.
 # The closed-loop eigenvalues of this very non-normal loop are themselves ill-conditioned
 # (8-fold clusters at the roots of r_q): the pole check is relaxed to 1.0 (measured 0.28 relative)
-# and the W_m check to 1e-3 (measured 5.6e-5).
+# and the W_m check to 1e-3 (measured 9.0e-6).
 # Run: heliadapt design --config examples/design_bezout_task3_servos.yaml --out out/design_bezout_task3_servos
 model: {params: xcell60, servos: true}
 trim:

@@ -190,7 +190,7 @@ TEST(DesignCli, ARelaxedVerificationThatWasNeededIsAWarning) {
   const double pole_error = report["max_pole_error"].get<double>();
   ASSERT_GT(pole_error, 1e-5);  // above the default check: the warning is due
   ASSERT_TRUE(report.contains("warnings")) << report.dump(1);
-  // Both checks were relaxed and both were needed (model match 5.6e-5 > 1e-6).
+  // Both checks were relaxed and both were needed (model match 9.0e-6 > 1e-6).
   ASSERT_EQ(report["warnings"].size(), 2u) << report["warnings"].dump();
   const std::string warnings = report["warnings"].dump();
   EXPECT_NE(warnings.find("max_pole_error"), std::string::npos) << warnings;
