@@ -95,14 +95,14 @@ std::string QuoteYaml(const std::string& text) {
 
 InputError PerturbationError(const ParameterPerturbation& perturbation, const std::string& file,
                              const std::string& fallback_key, const std::string& problem) {
-  if (perturbation.config_file.empty()) return InputError(file, 0, fallback_key, problem);
-  return InputError(perturbation.config_file, perturbation.config_line, perturbation.config_key, problem);
+  if (perturbation.where.file.empty()) return InputError(file, 0, fallback_key, problem);
+  return perturbation.where.Error(problem);
 }
 
 InputError CrossParameterError(const ParameterSource& source, const std::string& key, const std::string& problem,
                                const std::vector<std::string>& involved) {
   for (auto p = source.perturbations.rbegin(); p != source.perturbations.rend(); ++p) {
-    if (p->config_file.empty() || std::find(involved.begin(), involved.end(), p->name) == involved.end()) continue;
+    if (p->where.file.empty() || std::find(involved.begin(), involved.end(), p->name) == involved.end()) continue;
     return PerturbationError(*p, source.file, key,
                              problem + " after this perturbation of " + p->name + " (parameter file " + source.file + ")");
   }
@@ -144,10 +144,7 @@ std::vector<ParameterPerturbation> ReadPerturbations(const ConfigNode& perturb) 
     const ConfigNode entry = perturb.Child(name);
     ParameterPerturbation perturbation;
     perturbation.name = name;
-    const InputError where = perturb.Error(name, "");
-    perturbation.config_file = where.file();
-    perturbation.config_line = where.line();
-    perturbation.config_key = where.key();
+    perturbation.where = perturb.Location(name);
     perturbation.scale = entry.GetInRange("scale", 1.0, 0.0, 100.0, "a factor in [0, 100]");
     perturbation.offset = entry.Get<double>("offset", 0.0);
     list.push_back(perturbation);

@@ -43,11 +43,10 @@ struct ParameterPerturbation {
   std::string name;
   double scale = 1.0;
   double offset = 0.0;  ///< in the parameter's own unit
-  /// Where it was given (a configuration's `perturb:` entry), so that an unknown name or an
-  /// impossible result is reported there; empty when it was made in code (box corners).
-  std::string config_file{};
-  int config_line = 0;
-  std::string config_key{};  ///< e.g. "model.perturb.Iyy"
+  /// Where it was given (a configuration's `perturb:` entry, key e.g. "model.perturb.Iyy"),
+  /// so that an unknown name or an impossible result is reported there; empty file when it was
+  /// made in code (uncertainty-box corners).
+  ConfigLocation where{};
 };
 
 /// The InputError for `problem` at the configuration entry of `perturbation`, or, when it
