@@ -6,5 +6,6 @@ heliadapt_add_module(heli_model
     helicopter.cc
     quadrotor.cc
     linear_plant.cc
+    amc_rov.cc
   DEPENDS heliadapt::core Ceres::ceres
   PRIVATE_DEPENDS OpenSSL::Crypto)

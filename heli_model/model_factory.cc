@@ -2,6 +2,7 @@
 
 #include "core/data_path.h"
 #include "core/suggest.h"
+#include "heli_model/amc_rov.h"
 #include "heli_model/helicopter.h"
 #include "heli_model/linear_plant.h"
 #include "heli_model/quadrotor.h"
@@ -11,7 +12,7 @@ namespace heliadapt::model {
 std::unique_ptr<Plant> MakePlant(const std::filesystem::path& parameter_file,
                                  const PlantOptions& options) {
   const ConfigNode header = ConfigNode::Parse(ReadWholeFile(parameter_file), parameter_file.string());
-  const std::string kind = header.GetChoice("model", {"helicopter", "quadrotor"});
+  const std::string kind = header.GetChoice("model", {"helicopter", "quadrotor", "amc_rov"});
   if (kind == "helicopter") {
     HelicopterOptions helicopter_options;
     helicopter_options.servos = options.servos;
@@ -20,7 +21,10 @@ std::unique_ptr<Plant> MakePlant(const std::filesystem::path& parameter_file,
         Helicopter::FromFile(parameter_file, options.perturbations, helicopter_options));
   }
   if (options.servos) {
-    throw header.Error("model", "servos: true is for the helicopter; the quadrotor has motor lag");
+    throw header.Error("model", "servos: true is for the helicopter; the " + kind + " has none");
+  }
+  if (kind == "amc_rov") {
+    return std::make_unique<PlantAdapter<AmcRov>>(AmcRov::FromFile(parameter_file, options.perturbations));
   }
   return std::make_unique<PlantAdapter<Quadrotor>>(
       Quadrotor::FromFile(parameter_file, options.perturbations));

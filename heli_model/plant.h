@@ -28,7 +28,8 @@ class Plant {
  public:
   virtual ~Plant() = default;
 
-  /// "helicopter" or "quadrotor" (also the `model:` key of its parameter file), or "linear".
+  /// "helicopter", "quadrotor" or "amc_rov" (also the `model:` key of its parameter file), or
+  /// "linear".
   virtual std::string kind() const = 0;
   virtual const SignalLayout& states() const = 0;
   virtual const SignalLayout& inputs() const = 0;
