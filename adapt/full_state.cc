@@ -55,6 +55,14 @@ std::string FullStateOptions::Validate(int n, int /*m*/) const {
     return "projection_bound: must be > 0";
   }
   if (!(projection_tolerance > 0.0) || !std::isfinite(projection_tolerance)) return "projection_tolerance: must be > 0";
+  if (composite) {
+    if (!(gamma_c >= 0.0) || !std::isfinite(gamma_c)) return "gamma_c: must be finite and >= 0";
+    if (!(lambda_f > 0.0) || !std::isfinite(lambda_f)) return "lambda_f: must be finite and > 0";
+    if (dead_zone > 0.0 || e_modification > 0.0 || std::isfinite(projection_bound_K) ||
+        std::isfinite(projection_bound_Q) || std::isfinite(projection_bound_d) || saturation_aware_error) {
+      return "composite: the CMRAC terms are not combined with the robust modifications";
+    }
+  }
   return {};
 }
 
@@ -113,12 +121,22 @@ FullStateController::FullStateController(FullStateGains gains, FullStateOptions 
   upper_ = Eigen::VectorXd::Constant(num_plant_inputs_, std::numeric_limits<double>::infinity());
   Lambda_0_ = options_.deficit_gain_from_design ? Eigen::MatrixXd(gains_.Q.inverse()) : Eigen::MatrixXd::Zero(m_, m_);
   Lambda_ = Lambda_0_;
+  x_f_ = Eigen::VectorXd::Zero(n_);
+  u_f_ = e_Y_ = psi_u_ = Eigen::VectorXd::Zero(m_);
+  if (options_.composite) {
+    const Eigen::MatrixXd BtB = gains_.B_m.transpose() * gains_.B_m;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(BtB);
+    if (!lu.isInvertible()) throw InputError("", 0, "full_state.composite", "needs B_m of full column rank");
+    B_m_pinv_ = lu.solve(gains_.B_m.transpose());
+    Q_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(m_);
+  }
   Discretize(options_.controller_period_s);
   Reset();
 }
 
 void FullStateController::Discretize(double dt_s) {
   ZohDiscretize(gains_.A_m, gains_.B_m, dt_s, &Phi_m_, &Gamma_m_);
+  filter_a_ = std::exp(-options_.lambda_f * dt_s);
   period_s_ = dt_s;
 }
 
@@ -137,6 +155,61 @@ void FullStateController::Reset() {
   deficit_.setZero();
   Lambda_ = Lambda_0_;
   deficit_pending_ = deficit_adapt_ = false;
+  filters_started_ = false;
+  e_Y_.setZero();
+  if (options_.composite && options_.gamma_Q == 0.0) {
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(Q_);
+    if (!lu.isInvertible()) throw InputError("", 0, "gains.Q", "Q must be invertible for the composite terms");
+    Q_inverse_ = lu.inverse();
+  }
+}
+
+void FullStateController::PredictionError() {
+  if (!filters_started_) {
+    x_f_ = x_p_;
+    u_f_ = u_p_;
+    filters_started_ = true;
+  }
+  // e_Y = Q^-1 u_f - K x_f - d_hat - B_m^+ (lambda_f (x_p - x_f) - A_m x_f) (header).
+  if (options_.gamma_Q > 0.0) {
+    Q_lu_.compute(Q_);
+    psi_u_ = Q_lu_.solve(u_f_);
+  } else {
+    psi_u_.noalias() = Q_inverse_ * u_f_;
+  }
+  e_Y_ = psi_u_ - d_hat_;
+  e_Y_.noalias() -= K_ * x_f_;
+  scratch_n_ = options_.lambda_f * (x_p_ - x_f_);
+  scratch_n_.noalias() -= gains_.A_m * x_f_;
+  e_Y_.noalias() -= B_m_pinv_ * scratch_n_;
+}
+
+void FullStateController::CompositeSteps(double g) {
+  // The composite terms (header), after the tracking terms, in substeps of their own rate
+  // gamma_c (gamma_1 |x_f|^2 + gamma_3 + gamma_2 |Q|^2 |u_f|^2) so that the sampled gradient
+  // flow on |e_Y|^2 stays stable (as adapt/cmrac.h); e_Y is recomputed each substep.
+  const double q2 = options_.gamma_Q > 0.0 ? Q_.squaredNorm() : 0.0;
+  const double rate = options_.gamma_c * (options_.gamma_K * x_f_.squaredNorm() + options_.gamma_d +
+                                          options_.gamma_Q * q2 * u_f_.squaredNorm());
+  const int substeps = static_cast<int>(std::clamp(std::ceil(rate * g / 0.5), 1.0, 1000.0));
+  const double h = g / substeps;
+  for (int k = 0; k < substeps; ++k) {
+    if (k > 0) PredictionError();
+    K_.noalias() += (h * options_.gamma_K * options_.gamma_c) * e_Y_ * x_f_.transpose();
+    if (options_.adapt_trim_estimate) d_hat_ += (h * options_.gamma_d * options_.gamma_c) * e_Y_;
+    if (options_.gamma_Q > 0.0) {
+      // Q_dot += gamma_2 gamma_c Q e_Y u_f^T Q.
+      qs_.noalias() = Q_ * e_Y_;
+      scratch_m_.noalias() = Q_.transpose() * u_f_;
+      dQ_.noalias() = qs_ * scratch_m_.transpose();
+      Q_ += (h * options_.gamma_Q * options_.gamma_c) * dQ_;
+    }
+  }
+}
+
+void FullStateController::AdvanceFilters() {
+  x_f_ = filter_a_ * x_f_ + (1.0 - filter_a_) * x_p_;
+  u_f_ = filter_a_ * u_f_ + (1.0 - filter_a_) * u_p_;
 }
 
 void FullStateController::SetInputLimits(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
@@ -184,6 +257,8 @@ void FullStateController::Update(double t_s, double dt_s, const Eigen::VectorXd&
   u_p_.noalias() = Q_ * u_n_;
   *u = u0_;
   for (int i = 0; i < m_; ++i) (*u)[input_indices_[i]] += u_p_[i];
+  const bool composite = options_.adaptive && options_.composite;
+  if (composite) PredictionError();
 
   if (options_.adaptive && t_s >= options_.stop_time_s) auto_stopped_ = true;
   const bool adapt_now = adapting();
@@ -233,6 +308,7 @@ void FullStateController::Update(double t_s, double dt_s, const Eigen::VectorXd&
         d_hat_ += (dt_s * adaptation_weight_) * dd_;
       }
     }
+    if (composite) CompositeSteps(dt_s * adaptation_weight_);
   }
   if (options_.saturation_aware_error) {
     for (int i = 0; i < m_; ++i) {
@@ -246,6 +322,7 @@ void FullStateController::Update(double t_s, double dt_s, const Eigen::VectorXd&
   scratch_n_.noalias() = Phi_m_ * x_m_;
   scratch_n_.noalias() += Gamma_m_ * r_m_;
   x_m_.swap(scratch_n_);
+  if (composite) AdvanceFilters();
 }
 
 Eigen::VectorXd FullStateController::ReferenceOutputs() const {
@@ -270,7 +347,15 @@ nlohmann::json FullStateController::ParametersJson() const {
   j["lyapunov_residual"] = lyapunov_.residual;
   if (options_.saturation_aware_error) j["Lambda"] = MatrixToJson(Lambda_);
   j["adapting"] = adapting();
+  if (options_.composite) j["prediction_error_norm"] = e_Y_.norm();
   return j;
+}
+
+void ReadFullStateCompositeOptions(const ConfigNode& node, FullStateOptions* options) {
+  options->composite = node.Get<bool>("composite", options->composite);
+  if (!options->composite) return;
+  options->gamma_c = node.GetInRange("gamma_c", options->gamma_c, 0.0, 1e9, "prediction-error weight, >= 0");
+  options->lambda_f = node.GetInRange("lambda_f", options->lambda_f, 1e-9, 1e9, "composite filter, 1/s, > 0");
 }
 
 DynamicInversionController::DynamicInversionController(DynamicInversionGains gains, double controller_period_s,

@@ -31,16 +31,34 @@
 //                    e_D_dot = A_m e_D + B_m Lambda Delta,  e_u = e - e_D,
 //                    Lambda_dot = gamma_D B_m^T P e_u Delta^T,  Lambda(0) = Q_0^-1 (or 0),
 //                    since B = B_m Q*^-1 carries the deficit into the plant; the laws use e_u.
+//
+// Composite option (CMRAC, adapt/cmrac.h; `composite`, off by default). The plant
+// x_dot = A x + B Lambda (u_p + d_0) with B_m = B Q_0 and A_m = A + B_m K* gives, with
+// Psi = Q^-1, Psi* = Q_0^-1 Lambda and d* = -Psi* d_0,
+//   B_m^+ (x_dot - A_m x - B_m r_m) = Psi* u_p - K* x - d* - r_m,   B_m^+ = (B_m^T B_m)^-1 B_m^T,
+// so with the filters lambda_f / (s + lambda_f) (x_f, u_f; lambda_f (x - x_f) the filtered
+// x_dot; the filtered r_m cancels) the prediction error of the current estimates is
+//   e_Y = Psi_hat u_f - K x_f - d_hat - B_m^+ (lambda_f (x_p - x_f) - A_m x_f)
+//       = dPsi u_f - dK x_f - dd,
+// and the laws above gain the composite terms (s = B_m^T P e)
+//   K_dot += gamma_1 gamma_c e_Y x_f^T,   d_dot += gamma_3 gamma_c e_Y,
+//   Psi_dot += -gamma_2 gamma_c e_Y u_f^T   (Q_dot += gamma_2 gamma_c Q e_Y u_f^T Q),
+// which turn the Lyapunov derivative of eqs. 45-47, -e^T Q_e e, into -e^T Q_e e - 2 gamma_c
+// |e_Y|^2 (same derivation as adapt/cmrac.h (c); here Lambda sits inside Psi, so no weighting).
+// They are integrated after the tracking terms, in substeps of their own rate (as
+// adapt/cmrac.h), and are not combined with the robust modifications above.
 
 #include <limits>
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
 #include "adapt/controller.h"
 #include "adapt/filters.h"
 #include "adapt/gains.h"
+#include "core/config.h"
 
 namespace heliadapt::adapt {
 
@@ -65,6 +83,9 @@ struct FullStateOptions {
   bool saturation_aware_error = false;  ///< adapt on e_u = e - e_D
   double deficit_gain_rate = 0.0;       ///< gamma_D of the Lambda law (0: Lambda fixed)
   bool deficit_gain_from_design = true;  ///< Lambda(0) = Q_0^-1 (false: zero)
+  bool composite = false;           ///< add the CMRAC prediction-error terms (see above)
+  double gamma_c = 4.0;             ///< prediction-error weight (seed 004: 4)
+  double lambda_f = 10.0;           ///< composite filter lambda_f / (s + lambda_f), 1/s (seed 004: 10)
   std::string Validate(int n, int m) const;
 };
 
@@ -99,6 +120,10 @@ class FullStateController : public Controller {
   const Eigen::MatrixXd& K() const { return K_; }
   const Eigen::MatrixXd& Q() const { return Q_; }
   const LyapunovSolution& lyapunov() const { return lyapunov_; }
+  /// x_m of the reference model (deviations) after the last sample.
+  const Eigen::VectorXd& reference_state() const { return x_m_; }
+  /// ||e_Y|| at the last sample (0 unless composite).
+  double prediction_error_norm() const { return e_Y_.norm(); }
 
  private:
   void Discretize(double dt_s);
@@ -123,7 +148,22 @@ class FullStateController : public Controller {
   Eigen::MatrixXd Lambda_0_, Lambda_;
   bool deficit_pending_ = false, deficit_adapt_ = false;
   void ApplyDeficit(double dt_s);
+  // Composite terms: B_m^+, Q^-1 (cached while Q is fixed), filters and the prediction error.
+  Eigen::MatrixXd B_m_pinv_, Q_inverse_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> Q_lu_;
+  Eigen::VectorXd x_f_, u_f_, e_Y_, psi_u_;
+  double filter_a_ = 0.0;
+  bool filters_started_ = false;
+  void PredictionError();
+  void CompositeSteps(double g);
+  void AdvanceFilters();
 };
+
+/// Reads the composite keys of a full_state_adaptive adaptation section into `options`
+/// (ReadFullStateOptions of adapt/options_config.h calls it): composite (bool), gamma_c,
+/// lambda_f (the last two only when composite is true, so the caller's CheckAllKeysUsed()
+/// refuses them otherwise). Throws InputError.
+void ReadFullStateCompositeOptions(const ConfigNode& node, FullStateOptions* options);
 
 class DynamicInversionController : public Controller {
  public:

@@ -90,6 +90,10 @@ std::string QuadAltitudeOptions::Validate() const {
   if (!(theta_initial > theta_min && theta_initial <= theta_max)) {
     return "theta_initial must be in (theta_min, theta_max]";
   }
+  if (!(composite_rate_1_s >= 0.0) || !std::isfinite(composite_rate_1_s)) return "composite_rate_1_s must be >= 0";
+  if (!(composite_filter_rad_s > 0.0) || !std::isfinite(composite_filter_rad_s)) {
+    return "composite_filter_rad_s must be > 0";
+  }
   if (law != QuadAltitudeLaw::kModified) return {};
   if (!(kp_error_pct_per_m_s >= 0.0 && ki_error_pct_per_m >= 0.0 && kd_error_pct_per_m_s2 >= 0.0)) {
     return "kp_error_pct_per_m_s, ki_error_pct_per_m and kd_error_pct_per_m_s2 must be >= 0";
@@ -213,6 +217,8 @@ void QuadAltitudeController::Reset() {
   ideal_reference_.Reset();
   ideal_altitude_m_ = 0.0;
   ideal_v_c_ = 0.0;
+  composite_started_ = false;
+  climb_f_m_s_ = throttle_f_pct_ = prediction_error_m_s2_ = 0.0;
 }
 
 double QuadAltitudeController::ThetaRate(double gamma, double e, double regressor,
@@ -258,11 +264,33 @@ void QuadAltitudeController::Update(double /*t_s*/, double dt_s, const Eigen::Ve
       v_ref_ = reference_.Step(v_c_, dt);
       ideal_altitude_m_ += ideal_reference_.Step(ideal_v_c_, dt) * dt;
       const double e = climb_rate_m_s - v_ref_;
+      const bool composite = options_.composite_rate_1_s > 0.0;
+      double composite_rate = 0.0;
+      if (composite) {
+        // Header: e_Y = theta phi - k_nom P_f, theta_dot_c = -gamma_c e_Y phi / g^2.
+        if (!composite_started_) {
+          climb_f_m_s_ = climb_rate_m_s;
+          throttle_f_pct_ = throttle_pct_;
+          composite_started_ = true;
+        }
+        // Sampled filters: v_f from the samples before this one, P_f through the throttle held
+        // over the last period (throttle_pct_ is still the previous step's).
+        constexpr double kG = 9.81;
+        const double a = std::exp(-options_.composite_filter_rad_s * dt);
+        throttle_f_pct_ = a * throttle_f_pct_ + (1.0 - a) * throttle_pct_;
+        const double k_nom = kG / hover_throttle_pct_;
+        const double phi = options_.composite_filter_rad_s * (climb_rate_m_s - climb_f_m_s_) + kG;
+        prediction_error_m_s2_ = theta_ * phi - k_nom * throttle_f_pct_;
+        composite_rate = -options_.composite_rate_1_s * prediction_error_m_s2_ * phi / (kG * kG);
+        climb_f_m_s_ = a * climb_f_m_s_ + (1.0 - a) * climb_rate_m_s;
+      }
       if (adapting_) {
         // Seed appendix: a step that would leave (theta_min, theta_max] is skipped.
         const double regressor = options_.law == QuadAltitudeLaw::kSpr ? v_c_ : v_ref_;
         const double next =
-            theta_ + ThetaRate(options_.gamma_s_m2, e, regressor, options_.absolute_regressor) * dt;
+            composite ? theta_ + (ThetaRate(options_.gamma_s_m2, e, regressor, options_.absolute_regressor) +
+                                  composite_rate) * dt
+                      : theta_ + ThetaRate(options_.gamma_s_m2, e, regressor, options_.absolute_regressor) * dt;
         if (next > options_.theta_min && next <= options_.theta_max) theta_ = next;
       }
       throttle = theta_ * throttle;
@@ -325,6 +353,10 @@ nlohmann::json QuadAltitudeController::ParametersJson() const {
                                {"c2", options_.reference.c2}};
   }
   if (options_.law == QuadAltitudeLaw::kModified) json["error_integral_m"] = error_integral_m_;
+  if (adaptive() && options_.composite_rate_1_s > 0.0) {
+    json["composite_rate_1_s"] = options_.composite_rate_1_s;
+    json["prediction_error_m_s2"] = prediction_error_m_s2_;
+  }
   return json;
 }
 
@@ -389,6 +421,10 @@ QuadAltitudeOptions ReadQuadAltitudeOptions(const std::string& name, const Confi
     number("theta_initial", &o.theta_initial, 0.0, kInf, "a gain, 1");
     number("theta_min", &o.theta_min, 0.0, kInf, "a gain, 1");
     number("theta_max", &o.theta_max, 0.0, kInf, "a gain, 1");
+    number("composite_rate_1_s", &o.composite_rate_1_s, 0.0, 1e4, "gamma_c of the CMRAC term, 1/s (0: off)");
+    if (o.composite_rate_1_s > 0.0) {
+      number("composite_filter_rad_s", &o.composite_filter_rad_s, 1e-6, 1e4, "lambda_f of the CMRAC filters, 1/s");
+    }
   }
   if (o.law == QuadAltitudeLaw::kModified) {
     number("kp_error_pct_per_m_s", &o.kp_error_pct_per_m_s, 0.0, 1e4, "a gain in %/(m/s)");

@@ -17,6 +17,21 @@
 // i.e. theta multiplies the ABSOLUTE throttle (section 4.4: the output is read as 0..100, not
 // -50..+50), which is why the regressor is |v_ref| and not v_ref (the sign fix).
 //
+// Composite option (CMRAC, adapt/cmrac.h, for the three MRAC laws; composite_rate_1_s > 0,
+// off by default). The vertical dynamics under the throttle law are v_dot = k P - g with P the
+// applied throttle (before the tilt compensation, which keeps the vertical thrust at P T_1%)
+// and k = T_1% / m unknown through the mass; the design's k_nom = g / P_0 (the trim's hover
+// throttle). theta multiplies the absolute throttle, so its ideal value theta* = k_nom / k
+// (= m / m_nom: theta* P_0 holds the real weight) satisfies theta* (v_dot + g) = k_nom P, linear
+// in theta*. Filtered with lambda_f / (s + lambda_f) (seed 004's filters; lambda_f (v - v_f)
+// is the filtered v_dot, the constant g passes unchanged):
+//   phi = lambda_f (v - v_f) + g,   Y = k_nom P_f,   e_Y = theta phi - Y = (theta - theta*) phi,
+// and the prediction-error gradient, normalized by g^2 so that its gain is a rate,
+//   theta_dot_c = -gamma_c e_Y phi / g^2      (theta - theta* decays as e^(-gamma_c t) near hover)
+// is added to the law's theta_dot (the same step limits apply). The seed's MIT/SPR rules are not
+// Lyapunov designs, so the sum has no global guarantee; the composite term alone has
+// V = (theta - theta*)^2 / 2, V_dot = -gamma_c (theta - theta*)^2 phi^2 / g^2 <= 0.
+//
 // Signals: the plant's 13 outputs (e0..e3, u, v, w, p, q, r, x, y, z; NED, z down) in, the four
 // absolute motor commands U_m1..U_m4 out. The commanded output is "z" (m, down: altitude
 // 1.5 m is z = -1.5).
@@ -87,6 +102,8 @@ struct QuadAltitudeOptions {
   double theta_initial = 1.0;
   double theta_min = 0.1;  ///< seed appendix: adaptation stops at theta <= 0.1
   double theta_max = 5.0;  ///< seed appendix: maxAdaptationIntegrationMIT = 5
+  double composite_rate_1_s = 0.0;      ///< gamma_c of the composite term, 1/s (0: off)
+  double composite_filter_rad_s = 10.0;  ///< lambda_f of its filters, 1/s (seed 004: 10)
 
   // Modified MRAC: PID on e (seed section 5.1: k_p 4, k_i 2, k_d 0.3).
   double kp_error_pct_per_m_s = 4.0;     ///< %/(m/s)
@@ -197,6 +214,13 @@ class QuadAltitudeController final : public Controller {
   double throttle_pct_ = 0.0;
   DiscreteReferenceModel reference_, ideal_reference_;
   double ideal_altitude_m_ = 0.0, ideal_v_c_ = 0.0;
+  // Composite term: filtered climb rate and throttle, the last prediction error.
+  bool composite_started_ = false;
+  double climb_f_m_s_ = 0.0, throttle_f_pct_ = 0.0, prediction_error_m_s2_ = 0.0;
+
+ public:
+  /// e_Y of the composite term at the last speed-loop step, m/s^2 (0 when off).
+  double prediction_error_m_s2() const { return prediction_error_m_s2_; }
 };
 
 /// True for cascade, mit_mrac, spr_mrac, modified_mrac.

@@ -5,10 +5,12 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "core/config.h"
 #include "design/dynamic_inversion.h"
 #include "design/lq.h"
 #include "sim/closed_loop.h"
 #include "tests/adapt/linear_plant.h"
+#include "tests/adapt/loop_support.h"
 #include "tests/adapt/test_support.h"
 #include "tests/support/matrix_compare.h"
 
@@ -140,6 +142,84 @@ TEST(FullStateTest, UpdateDoesNotAllocate) {
   EXPECT_EQ(testing::AllocationCount(), before);
 }
 
+// The CMRAC option (adapt/full_state.h "Composite option") on the plant with 20 % more input
+// effectiveness (Lambda = 1.2 I) and a trim error d_0, where the ideal parameters are known:
+// K* = K_lq, Psi* = 1.2 Q_0^-1, d* = -Psi* d_0. The derivation's Lyapunov function
+//   V = e^T P e + |dK|^2 / gamma_1 + |dPsi|^2 / gamma_2 + |dd|^2 / gamma_3
+// may not grow along the sampled run (beyond the Euler error) with or without the composite
+// terms, and the prediction error goes to zero. Tracking and parameter errors are printed
+// (docs/mrac_family.md): with this square-wave command the prediction error vanishes before the
+// parameters reach the ideal ones (not persistently exciting), so no improvement is asserted.
+// The default (composite: false) is the law of eqs. 45-47 unchanged (the e2e golden traces).
+TEST(FullStateTest, CompositeTermsKeepTheLyapunovFunctionDecreasing) {
+  const LinearTestModel nominal = FullStatePlant(1.0, Eigen::Vector2d::Zero());
+  const design::LqDesign lq = Lq(nominal.Linear());
+  const FullStateGains gains = FullStateGainsFromLq(lq, nominal.Linear(), nominal.outputs());
+  FullStateOptions mrac;
+  mrac.controller_period_s = 1e-3;
+  mrac.gamma_K = 2.0;
+  mrac.gamma_Q = 0.5;
+  mrac.gamma_d = 10.0;
+  FullStateOptions composite = mrac;
+  composite.composite = true;
+  EXPECT_EQ(composite.Validate(4, 2), "");
+  const Eigen::Vector2d d0(0.5, -0.3);
+  const model::PlantAdapter<LinearTestModel> plant(FullStatePlant(1.2, d0));
+  const Eigen::MatrixXd psi_star = 1.2 * gains.Q.inverse();
+  const Eigen::VectorXd d_star = -psi_star * d0;
+  const auto commands = testing::SquareWave({"x1", "x2"}, 100.0, 10.0);
+  for (const FullStateOptions* options : {&mrac, &composite}) {
+    FullStateController controller(gains, *options, Tracked(), 4, 2);
+    const Eigen::MatrixXd& P = controller.lyapunov().X;
+    Eigen::VectorXd x = plant.NominalState(), u(2), command(2), e(4);
+    double V0 = 0.0, previous = 0.0, max_increase = 0.0, e_sq = 0.0;
+    long count = 0;
+    for (long k = 0; k < 100000; ++k) {
+      const double t = k * 1e-3;
+      commands.Evaluate(t, &command);
+      e = x - controller.reference_state();  // before the sample: x_m(t_k)
+      controller.Update(t, 1e-3, x, command, &u);
+      const double V = e.dot(P * e) + (controller.K() - gains.K).squaredNorm() / options->gamma_K +
+                       (controller.Q().inverse() - psi_star).squaredNorm() / options->gamma_Q +
+                       (controller.TrimEstimate() - d_star).squaredNorm() / options->gamma_d;
+      if (k == 0) V0 = V;
+      if (t > 2.0) max_increase = std::max(max_increase, V - previous);
+      previous = V;
+      e_sq += e.squaredNorm();
+      ++count;
+      testing::PlantStep(plant, u, 1e-3, &x);
+    }
+    const double parameter_error = std::sqrt((controller.K() - gains.K).squaredNorm() +
+                                             (controller.Q().inverse() - psi_star).squaredNorm() +
+                                             (controller.TrimEstimate() - d_star).squaredNorm());
+    std::printf("full-state adaptive%s: V %.4g -> %.4g (max sampled increase %.3g), |e| rms %.4g, parameter error "
+                "%.4g, final |e_Y| %.3g\n",
+                options->composite ? " + CMRAC terms" : "", V0, previous, max_increase, std::sqrt(e_sq / count),
+                parameter_error, controller.prediction_error_norm());
+    EXPECT_LT(max_increase, 1e-5 * V0);
+    EXPECT_LT(previous, V0);
+    if (options->composite) EXPECT_LT(controller.prediction_error_norm(), 1e-6);
+  }
+}
+
+TEST(FullStateTest, CompositeUpdateDoesNotAllocate) {
+  const LinearTestModel nominal = FullStatePlant(1.0, Eigen::Vector2d::Zero());
+  const FullStateGains gains = FullStateGainsFromLq(Lq(nominal.Linear()), nominal.Linear(), nominal.outputs());
+  for (double gamma_Q : {0.0, 0.1}) {
+    FullStateOptions options;
+    options.controller_period_s = 1e-3;
+    options.gamma_Q = gamma_Q;
+    options.composite = true;
+    FullStateController controller(gains, options, Tracked(), 4, 2);
+    Eigen::VectorXd y = Eigen::Vector4d(0.1, 0.2, 0.0, -0.1), command = Eigen::Vector2d(1.0, 0.0);
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(2);
+    controller.Update(0.0, 1e-3, y, command, &u);
+    const long before = testing::AllocationCount();
+    for (int k = 1; k < 100; ++k) controller.Update(k * 1e-3, 1e-3, y, command, &u);
+    EXPECT_EQ(testing::AllocationCount(), before) << "gamma_Q " << gamma_Q;
+  }
+}
+
 TEST(FullStateTest, ValidateNamesTheBadField) {
   FullStateOptions options;
   EXPECT_EQ(options.Validate(4, 2), "");
@@ -148,6 +228,23 @@ TEST(FullStateTest, ValidateNamesTheBadField) {
   options = FullStateOptions();
   options.Q_e = Eigen::MatrixXd::Identity(3, 3);
   EXPECT_EQ(options.Validate(4, 2).rfind("Q_e:", 0), 0u);
+  options = FullStateOptions();
+  options.composite = true;
+  options.lambda_f = 0.0;
+  EXPECT_EQ(options.Validate(4, 2).rfind("lambda_f:", 0), 0u);
+}
+
+TEST(FullStateTest, CompositeKeysReader) {
+  const ConfigNode root = ConfigNode::Parse("a: {composite: true, gamma_c: 2, lambda_f: 5}\nb: {gamma_c: 2}\n", "f.yaml");
+  FullStateOptions options;
+  ReadFullStateCompositeOptions(root.Child("a"), &options);
+  EXPECT_TRUE(options.composite);
+  EXPECT_EQ(options.gamma_c, 2.0);
+  EXPECT_EQ(options.lambda_f, 5.0);
+  FullStateOptions off;
+  ReadFullStateCompositeOptions(root.Child("b"), &off);
+  EXPECT_FALSE(off.composite);
+  EXPECT_THROW(root.CheckAllKeysUsed(), InputError);  // b.gamma_c without composite is refused
 }
 
 TEST(FullStateTest, MissingStateIsRejected) {

@@ -301,6 +301,33 @@ TEST(MracTest, ReferenceModelAndGammaVariantsAtOnePointFiveMass) {
   }
 }
 
+// The CMRAC option of the three MRAC laws (adapt/mrac.h, composite_rate_1_s): at 1.5x mass
+// the prediction error drives theta toward theta* = m / m_nom = 1.5 (the MIT/SPR rules alone
+// end near 1.01, docs/mrac.md), so the adapted throttle, not the PI integral, carries the weight.
+TEST(MracTest, CompositeTermLearnsTheMassRatio) {
+  for (const char* law : {"mit_mrac", "spr_mrac", "modified_mrac"}) {
+    QuadAltitudeOptions o = ReadQuadAltitudeOptions(law, nullptr, 200.0);
+    const Outcome without = RunScenario(law, {1.5}, &o);
+    o.composite_rate_1_s = 2.0;
+    ASSERT_EQ(o.Validate(), "");
+    const Outcome with = RunScenario(law, {1.5}, &o);
+    Print("cmrac 1.5", law, with);
+    std::printf("%-14s theta at 20 s: %.4f without the composite term, %.4f with it (theta* = 1.5); lowest %.4f / "
+                "%.4f m\n",
+                law, without.theta_final, with.theta_final, without.lowest_m, with.lowest_m);
+    EXPECT_FALSE(with.diverged) << law;
+    EXPECT_LT(with.final_error_m, 0.02) << law;
+    EXPECT_NEAR(with.theta_final, 1.5, 0.05) << law;
+    EXPECT_GT(std::abs(without.theta_final - 1.5), 0.3) << law;
+  }
+  // The key is read for the MRAC laws only, and only then its filter.
+  const ConfigNode root = ConfigNode::Parse("c: {composite_rate_1_s: 2, composite_filter_rad_s: 5}\n", "q.yaml");
+  const ConfigNode section = root.Child("c");
+  const QuadAltitudeOptions read = ReadQuadAltitudeOptions("mit_mrac", &section, 200.0);
+  EXPECT_EQ(read.composite_rate_1_s, 2.0);
+  EXPECT_EQ(read.composite_filter_rad_s, 5.0);
+}
+
 TEST(MracTest, FasterUpdateRateKeepsTheSeedsLoopRates) {
   // At 1 kHz the attitude PD runs every call, the speed loop every 5th, the altitude loop every
   // 25th: the altitude response barely changes against 200 Hz.
