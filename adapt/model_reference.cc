@@ -433,6 +433,38 @@ Eigen::VectorXd FilterPolynomial(int nu, double pole_rad_s, const Eigen::VectorX
   return r.coefficients();
 }
 
+linearize::LinearModel DesignFromTransferFunction(const TransferFunction& tf_in, const std::string& input,
+                                                  const std::string& output) {
+  if (tf_in.den.size() == 0 || Degree(tf_in.den) < 1 || tf_in.num.size() == 0 || Degree(tf_in.num) < 0 ||
+      tf_in.RelativeDegree() < 1) {
+    throw InputError("", 0, "transfer_function", "needs a strictly proper transfer function with a nonzero numerator");
+  }
+  const TransferFunction tf = tf_in.Normalized();
+  const int n = Degree(tf.den);
+  const Eigen::VectorXd b = Padded(tf.num, n);
+  // Observable canonical form: x1 = y, x_k_dot = -a_(n-k) x1 + x_(k+1) + b_(n-k) u.
+  linearize::LinearModel model;
+  model.A = Eigen::MatrixXd::Zero(n, n);
+  model.B = Eigen::MatrixXd::Zero(n, 1);
+  model.C = Eigen::MatrixXd::Zero(1, n);
+  model.D = Eigen::MatrixXd::Zero(1, 1);
+  for (int k = 0; k < n; ++k) {
+    model.A(k, 0) = -tf.den[n - 1 - k];
+    if (k + 1 < n) model.A(k, k + 1) = 1.0;
+    model.B(k, 0) = b[n - 1 - k];
+  }
+  model.C(0, 0) = 1.0;
+  std::vector<SignalInfo> states;
+  states.push_back({output, "1", "output (observable canonical state 1)"});
+  for (int k = 1; k < n; ++k) states.push_back({output + "_x" + std::to_string(k + 1), "1", "observable canonical state"});
+  model.states = SignalLayout(states);
+  model.inputs = SignalLayout({{input, "1", "input"}});
+  model.outputs = SignalLayout({{output, "1", "output"}});
+  model.x0 = Eigen::VectorXd::Zero(n);
+  model.u0 = Eigen::VectorXd::Zero(1);
+  return model;
+}
+
 void UnitVector(const Eigen::VectorXd& x, Eigen::VectorXd* unit) {
   const double norm = x.norm();
   if (norm > 0.0) {

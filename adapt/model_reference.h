@@ -183,6 +183,13 @@ bool StaticIdealParameters(const linearize::LinearModel& design, const OutputRef
 /// InputError when deg Z > nu - 1.
 Eigen::VectorXd FilterPolynomial(int nu, double pole_rad_s, const Eigen::VectorXd& reference_zeros);
 
+/// A SISO design model from a transfer function (strictly proper, den of degree n >= 1): the
+/// observable canonical realization (states x1..xn, x1 the output), named `input` and
+/// `output`, at a zero operating point. Throws InputError when the transfer function is not
+/// strictly proper or its denominator is zero.
+linearize::LinearModel DesignFromTransferFunction(const TransferFunction& tf, const std::string& input,
+                                                  const std::string& output);
+
 /// x / ||x|| (zero when x = 0): the unit vector of seed 003's UV control (the relay sign() for
 /// one channel).
 void UnitVector(const Eigen::VectorXd& x, Eigen::VectorXd* unit);

@@ -78,6 +78,10 @@ struct RovScenario {
   std::function<double(double)> heave_thrust_fraction = [](double) { return 1.0; };
   /// Metrics from this time on (0: the whole run).
   double metrics_from_s = 0.0;
+  /// Forward speed held by a fixed surge loop (Table 5), m/s; the run starts at that speed.
+  /// CHOSEN (the paper does not describe its surge controller): tau_u = -(X_u + X_uu |u_c|) u_c
+  /// + m_u (u_c - u) / (1 s), the drag feed-forward and a 1 s speed loop.
+  double surge_speed_m_s = 0.0;
 };
 
 struct RovResult {
@@ -102,6 +106,10 @@ inline RovResult RunRov(CmracLaw law, double gamma, const RovScenario& s) {
   const double dt = 1.0 / s.rate_hz;
   Eigen::VectorXd x = Eigen::VectorXd::Zero(plant->num_states());
   x[model::AmcRov::kDepth] = s.initial_depth_m;
+  x[model::AmcRov::kU] = s.surge_speed_m_s;
+  const auto& rov = dynamic_cast<const model::PlantAdapter<model::AmcRov>&>(*plant).model();
+  const double u_c = s.surge_speed_m_s, m_u = rov.mass_diagonal()[0];
+  const double surge_feed_forward = -(rov.params().X_u + rov.params().X_uu * std::abs(u_c)) * u_c;
   Eigen::VectorXd u_h(3), u_d(3), u(3), command(1);
   RovResult result;
   const long steps = std::lround(s.duration_s / dt);
@@ -111,8 +119,8 @@ inline RovResult RunRov(CmracLaw law, double gamma, const RovScenario& s) {
   constexpr double kDeg = 180.0 / 3.14159265358979323846;
   for (long k = 0; k < steps; ++k) {
     const double t = k * dt;
-    u = plant->NominalInput();
     u.setZero();
+    if (u_c != 0.0) u[model::AmcRov::kTauU] = surge_feed_forward + m_u * (u_c - x[model::AmcRov::kU]);
     if (s.heading) {
       command[0] = s.heading_command_rad(t);
       heading.Update(t, dt, x, command, &u_h);

@@ -123,6 +123,47 @@ TEST(CmracRovTest, Table4And6InitialOperation) {
   }
 }
 
+// Table 5: the Table 4 runs at learning rate 100 in forward flight at 0.4 and 1.0 m/s, where the
+// Coriolis and Munk terms the control models neglect act. The pitch response to the Munk moment
+// depends on z_b, which Table 1 does not give (CHOSEN -0.02 m), and the surge loop is ours
+// (tests/adapt/cmrac_rov.h): these figures are set by those choices as much as by the laws.
+// Asserted at 0.4 m/s, where they hold: the errors grow with speed (the paper's claim) and
+// CMRAC's depth error stays below MRAC's. At 1.0 m/s both laws lose the heading on our model
+// (the destabilizing Munk yaw moment (X_udot - Y_vdot) u v against a heading loop of 0.3 rad/s
+// that starts from zero gains); printed, not asserted (docs/mrac_family.md).
+TEST(CmracRovTest, Table5ForwardSpeed) {
+  constexpr double kPaper[2][2][6] = {
+      {{0.364533, 0.120072, 2.810244, 0.029654, 0.008001, 0.139869}, {0.068744, 0.010769, 2.210998, 0.000953, 0.000032, 0.140079}},
+      {{1.119117, 0.432113, 6.362412, 0.453423, 0.062124, 1.174144}, {0.348575, 0.047405, 5.233558, 0.221136, 0.006830, 1.176519}}};
+  const double speeds[2] = {0.4, 1.0};
+  RovResult r[2][2];
+  for (int v = 0; v < 2; ++v) {
+    RovScenario s = InitialOperation();
+    s.surge_speed_m_s = speeds[v];
+    for (int l = 0; l < 2; ++l) {
+      r[v][l] = RunRov(l ? CmracLaw::kComposite : CmracLaw::kMrac, 100.0, s);
+      const auto* p = kPaper[v][l];
+      std::printf("[table5] u %.1f m/s %-5s psi_e rms %.6f r_e rms %.6f psi_e max %.6f d_e rms %.6f w_e rms %.6f "
+                  "d_e max %.6f  [paper %.6f %.6f %.6f %.6f %.6f %.6f]%s\n",
+                  speeds[v], l ? "cmrac" : "mrac", r[v][l].psi_e_deg.rms(), r[v][l].r_e_deg_s.rms(),
+                  r[v][l].psi_e_deg.max_abs, r[v][l].d_e_m.rms(), r[v][l].w_e_m_s.rms(), r[v][l].d_e_m.max_abs, p[0],
+                  p[1], p[2], p[3], p[4], p[5], r[v][l].diverged ? " DIVERGED" : "");
+    }
+    std::printf("[table5] u %.1f m/s MRAC/CMRAC: psi_e rms %.2f (paper %.2f), d_e rms %.2f (paper %.2f)\n", speeds[v],
+                r[v][0].psi_e_deg.rms() / r[v][1].psi_e_deg.rms(), kPaper[v][0][0] / kPaper[v][1][0],
+                r[v][0].d_e_m.rms() / r[v][1].d_e_m.rms(), kPaper[v][0][3] / kPaper[v][1][3]);
+  }
+  const RovResult still_m = RunRov(CmracLaw::kMrac, 100.0, InitialOperation());
+  const RovResult still_c = RunRov(CmracLaw::kComposite, 100.0, InitialOperation());
+  for (int l = 0; l < 2; ++l) {
+    const RovResult& still = l ? still_c : still_m;
+    EXPECT_FALSE(r[0][l].diverged) << l;
+    EXPECT_GT(r[0][l].psi_e_deg.rms(), still.psi_e_deg.rms()) << l;
+    EXPECT_GT(r[0][l].d_e_m.rms(), still.d_e_m.rms()) << l;
+  }
+  EXPECT_LT(r[0][1].d_e_m.rms(), r[0][0].d_e_m.rms());
+}
+
 RovScenario DepthHold() {
   RovScenario s;
   s.duration_s = 1100.0;

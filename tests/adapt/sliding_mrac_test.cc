@@ -59,6 +59,15 @@ TEST(SlidingMracTest, SisoIdealParametersByHand) {
   const Eigen::VectorXd minus = SisoIdealParameters(SisoPlantFromDesign(HsuDesign(-1.0), "test"), M, r_q);
   EXPECT_MATRIX_NEAR(plus, Eigen::Vector4d(-5.0, -3.0, -1.0, 1.0), 1e-10, 0.0);
   EXPECT_MATRIX_NEAR(minus, Eigen::Vector4d(-5.0, -1.0, -1.0, 1.0), 1e-10, 0.0);
+  // The same plant given as its transfer function (s + 6) / (s^2 + 2 s - 1).
+  const TransferFunction G{Eigen::Vector2d(6.0, 1.0), Eigen::Vector3d(-1.0, 2.0, 1.0)};
+  const linearize::LinearModel from_tf = DesignFromTransferFunction(G, "u", "y");
+  const SisoPlant plant = SisoPlantFromDesign(from_tf, "test");
+  EXPECT_EQ(plant.relative_degree, 1);
+  EXPECT_NEAR(plant.k_p, 1.0, 1e-12);
+  EXPECT_MATRIX_NEAR(SisoIdealParameters(plant, M, r_q), plus, 1e-10, 0.0);
+  EXPECT_THROW(DesignFromTransferFunction({Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(1.0, 1.0)}, "u", "y"),
+               InputError);
 }
 
 // With no relay (delta = 0, zero bounds) the law is the fixed MRC u = theta*^T omega, which on
