@@ -203,18 +203,20 @@ BinaryMracOptions ReadBinaryMracOptions(const ConfigNode& node, double controlle
   o.relay_limit = node.Get<bool>("relay_limit", o.relay_limit);
   if (!o.relay_limit) o.gamma = node.GetInRange("gamma", o.gamma, 0.0, kInf, "adaptation gain, >= 0");
   o.M_theta = node.GetInRange("M_theta", o.M_theta, 1e-12, kInf, "projection radius, > ||theta*||");
-  o.passivation = node.GetChoice("passivation", {"ldu", "none"}, "ldu") == "ldu" ? Passivation::kLdu : Passivation::kNone;
+  o.passivation =
+      node.GetEnum<Passivation>("passivation", {{"ldu", Passivation::kLdu}, {"none", Passivation::kNone}}, o.passivation);
   if (node.Has("D0")) o.D0 = node.Get<std::vector<double>>("D0");
   o.require_pdj = node.Get<bool>("require_pdj", o.require_pdj);
-  o.regressor = node.GetChoice("regressor", {"filter_bank", "command_minus_output"}, "filter_bank") == "filter_bank"
-                    ? BinaryRegressor::kFilterBank
-                    : BinaryRegressor::kCommandMinusOutput;
+  o.regressor = node.GetEnum<BinaryRegressor>(
+      "regressor",
+      {{"filter_bank", BinaryRegressor::kFilterBank}, {"command_minus_output", BinaryRegressor::kCommandMinusOutput}},
+      o.regressor);
   if (o.regressor == BinaryRegressor::kFilterBank) {
     o.filter_order = node.Get<int>("filter_order", o.filter_order);
     o.filter_pole_rad_s = node.GetInRange("filter_pole", o.filter_pole_rad_s, 1e-9, kInf, "rad/s");
   }
-  o.initial = node.GetChoice("initial", {"zero", "design"}, "zero") == "zero" ? InitialParameters::kZero
-                                                                              : InitialParameters::kDesign;
+  o.initial = node.GetEnum<InitialParameters>(
+      "initial", {{"zero", InitialParameters::kZero}, {"design", InitialParameters::kDesign}}, o.initial);
   const std::string invalid = o.Validate();
   if (!invalid.empty()) throw node.Error(invalid.substr(0, invalid.find(':')), invalid);
   return o;

@@ -319,17 +319,16 @@ CmracOptions ReadCmracOptions(const ConfigNode& node, CmracLaw law, double contr
   if (const auto regressor = node.OptionalChild("regressor")) {
     for (const ConfigNode& term : regressor->Elements()) {
       RegressorTerm t;
-      const std::string kind = term.GetChoice("kind", {"constant", "state", "absolute", "signed_square"});
-      t.kind = kind == "constant"  ? RegressorKind::kConstant
-               : kind == "state"   ? RegressorKind::kState
-               : kind == "absolute" ? RegressorKind::kAbsolute
-                                    : RegressorKind::kSignedSquare;
+      t.kind = term.GetEnum<RegressorKind>("kind", {{"constant", RegressorKind::kConstant},
+                                                     {"state", RegressorKind::kState},
+                                                     {"absolute", RegressorKind::kAbsolute},
+                                                     {"signed_square", RegressorKind::kSignedSquare}});
       if (t.kind != RegressorKind::kConstant) t.state = term.Get<std::string>("state");
       o.regressor.push_back(t);
     }
   }
-  o.initial_gains =
-      node.GetChoice("initial_gains", {"design", "zero"}, "design") == "design" ? InitialGains::kDesign : InitialGains::kZero;
+  o.initial_gains = node.GetEnum<InitialGains>(
+      "initial_gains", {{"design", InitialGains::kDesign}, {"zero", InitialGains::kZero}}, o.initial_gains);
   o.use_trim_input = node.Get<bool>("use_trim_input", o.use_trim_input);
   const std::string invalid = o.Validate();
   if (!invalid.empty()) throw node.Error(invalid.substr(0, invalid.find(':')), invalid);

@@ -77,6 +77,7 @@ FullStateOptions ReadFullStateOptions(const ConfigNode* node, bool adaptive, dou
   o.deficit_gain_rate = node->GetInRange("deficit_gain_rate", o.deficit_gain_rate, 0.0, 1e9, "gamma_D >= 0");
   o.deficit_gain_from_design =
       node->GetEnum<bool>("deficit_gain_initial", {{"design", true}, {"zero", false}}, o.deficit_gain_from_design);
+  if (adaptive) ReadFullStateCompositeOptions(*node, &o);
   return o;
 }
 

@@ -21,7 +21,8 @@ PolePlacementOptions ReadPolePlacementOptions(const ConfigNode* node, bool adapt
 /// The full-state law's `adaptation:` keys (eqs. 45-47): gamma_K, gamma_Q, gamma_d, sigma_K,
 /// sigma_Q, sigma_d, adapt_trim_estimate, stop_time, lyapunov_weight, e_modification, dead_zone,
 /// projection_bound_K, projection_bound_Q, projection_bound_d, projection_tolerance,
-/// saturation_aware_error, deficit_gain_rate, deficit_gain_initial (design | zero).
+/// saturation_aware_error, deficit_gain_rate, deficit_gain_initial (design | zero), and the
+/// CMRAC option's composite (default false), gamma_c, lambda_f (ReadFullStateCompositeOptions).
 FullStateOptions ReadFullStateOptions(const ConfigNode* node, bool adaptive, double rate_hz);
 
 }  // namespace heliadapt::adapt

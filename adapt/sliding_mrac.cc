@@ -273,8 +273,8 @@ SlidingMracOptions ReadSlidingMracOptions(const ConfigNode& node, double control
   constexpr double kInf = std::numeric_limits<double>::infinity();
   o.filter_order = node.Get<int>("filter_order", o.filter_order);
   o.filter_pole_rad_s = node.GetInRange("filter_pole", o.filter_pole_rad_s, 1e-9, kInf, "a of (s + a), rad/s");
-  o.nominal = node.GetChoice("nominal", {"design", "zero"}, "design") == "design" ? NominalControl::kDesign
-                                                                                 : NominalControl::kZero;
+  o.nominal = node.GetEnum<NominalControl>("nominal", {{"design", NominalControl::kDesign}, {"zero", NominalControl::kZero}},
+                                           o.nominal);
   o.delta = node.GetInRange("delta", o.delta, 0.0, kInf, "modulation offset, >= 0");
   if (node.Has("parameter_bounds")) o.parameter_bounds = node.Get<std::vector<double>>("parameter_bounds");
   o.bound_scale = node.GetInRange("bound_scale", o.bound_scale, 0.0, kInf, "relative uncertainty of Theta*, >= 0");
