@@ -57,6 +57,14 @@ void ParallelController::Update(double t_s, double dt_s, const Eigen::VectorXd& 
   }
 }
 
+void ParallelController::SetInputLimits(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  for (Channel& channel : channels_) channel.controller->SetInputLimits(lower, upper);
+}
+
+void ParallelController::ObserveAppliedInput(const Eigen::VectorXd& commanded, const Eigen::VectorXd& applied) {
+  for (Channel& channel : channels_) channel.controller->ObserveAppliedInput(commanded, applied);
+}
+
 void ParallelController::SetAdaptation(bool enabled) {
   for (Channel& channel : channels_) channel.controller->SetAdaptation(enabled);
 }

@@ -33,6 +33,9 @@ class ParallelController final : public Controller {
   void Reset() override;
   void Update(double t_s, double dt_s, const Eigen::VectorXd& y, const Eigen::VectorXd& command,
               Eigen::VectorXd* u) override;
+  /// Forwarded to every child (each reads its own inputs' entries).
+  void SetInputLimits(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) override;
+  void ObserveAppliedInput(const Eigen::VectorXd& commanded, const Eigen::VectorXd& applied) override;
   void SetAdaptation(bool enabled) override;
   void SetAdaptationWeight(double weight) override;
   bool adaptive() const override;
