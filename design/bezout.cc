@@ -812,42 +812,61 @@ BezoutSolution SolveBezout(const BezoutProblem& problem, const BezoutSolveOption
 
 // ---- Verification ---------------------------------------------------------------------------
 
+BezoutControllerStateSpace RealizeBezoutController(const BezoutController& controller) {
+  const int m = controller.num_channels();
+  const int q = controller.nu - 1, nf = m * q;
+  HELIADAPT_CHECK(static_cast<int>(controller.D.size()) == q + 1 && static_cast<int>(controller.C.size()) == q,
+                  "the controller needs C_1..C_q and D_0..D_q");
+  const Eigen::VectorXd& a = controller.r_q;
+  const Eigen::MatrixXd& Dq = controller.D[q];
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(nf, nf), E = Eigen::MatrixXd::Zero(nf, m);
+  Eigen::MatrixXd Gu = Eigen::MatrixXd::Zero(m, nf), Gy = Eigen::MatrixXd::Zero(m, nf);
+  for (int c = 0; c < m; ++c) {
+    const int base = c * q;
+    for (int k = 0; k < q; ++k) {
+      if (k + 1 < q) F(base + k, base + k + 1) = 1.0;
+      F(base + q - 1, base + k) = -a[k];
+      Gu.col(base + k) = controller.C[k].col(c);
+      Gy.col(base + k) = controller.D[k].col(c) - a[k] * Dq.col(c);
+    }
+    if (q > 0) E(base + q - 1, c) = 1.0;
+  }
+  BezoutControllerStateSpace k;
+  k.A = Eigen::MatrixXd::Zero(2 * nf, 2 * nf);
+  k.A.topLeftCorner(nf, nf) = F + E * Gu;
+  k.A.topRightCorner(nf, nf) = E * Gy;
+  k.A.bottomRightCorner(nf, nf) = F;
+  k.B_z = Eigen::MatrixXd(2 * nf, m);
+  k.B_z.topRows(nf) = E * Dq;
+  k.B_z.bottomRows(nf) = E;
+  k.B_r = Eigen::MatrixXd::Zero(2 * nf, m);
+  k.B_r.topRows(nf) = E * controller.K_0;
+  k.C = Eigen::MatrixXd(m, 2 * nf);
+  k.C.leftCols(nf) = Gu;
+  k.C.rightCols(nf) = Gy;
+  k.D_z = Dq;
+  k.D_r = controller.K_0;
+  return k;
+}
+
 ClosedLoopModel BuildClosedLoop(const linearize::LinearModel& plant, const BezoutController& controller) {
   const int n = plant.num_states(), m = plant.num_inputs();
   HELIADAPT_CHECK(plant.num_outputs() == m, "the Bezout design needs a square plant");
   HELIADAPT_CHECK(plant.D.size() == 0 || plant.D.cwiseAbs().maxCoeff() == 0.0, "plant D must be zero");
   HELIADAPT_CHECK(controller.num_channels() == m, "controller size does not match the plant");
-  const int q = controller.nu - 1, nf = m * q;
-  const Eigen::VectorXd& a = controller.r_q;
-  const Eigen::MatrixXd& Dq = controller.D[q];
-  Eigen::MatrixXd Af = Eigen::MatrixXd::Zero(nf, nf), Bf = Eigen::MatrixXd::Zero(nf, m);
-  Eigen::MatrixXd Gu = Eigen::MatrixXd::Zero(m, nf), Gy = Eigen::MatrixXd::Zero(m, nf);
-  for (int c = 0; c < m; ++c) {
-    const int base = c * q;
-    for (int k = 0; k < q; ++k) {
-      if (k + 1 < q) Af(base + k, base + k + 1) = 1.0;
-      Af(base + q - 1, base + k) = -a[k];
-      Gu.col(base + k) = controller.C[k].col(c);
-      Gy.col(base + k) = controller.D[k].col(c) - a[k] * Dq.col(c);
-    }
-    if (q > 0) Bf(base + q - 1, c) = 1.0;
-  }
-  const Eigen::MatrixXd Gx = Dq * plant.C;
+  const BezoutControllerStateSpace k = RealizeBezoutController(controller);
+  const int nk = static_cast<int>(k.A.rows());
+  // x' = A x + B v, v = C_k xi + D_z C x + D_r r;  xi' = A_k xi + B_z C x + B_r r.
   ClosedLoopModel loop;
-  const int total = n + 2 * nf;
-  loop.A = Eigen::MatrixXd::Zero(total, total);
-  loop.A.block(0, 0, n, n) = plant.A + plant.B * Gx;
-  loop.A.block(0, n, n, nf) = plant.B * Gu;
-  loop.A.block(0, n + nf, n, nf) = plant.B * Gy;
-  loop.A.block(n, 0, nf, n) = Bf * Gx;
-  loop.A.block(n, n, nf, nf) = Af + Bf * Gu;
-  loop.A.block(n, n + nf, nf, nf) = Bf * Gy;
-  loop.A.block(n + nf, 0, nf, n) = Bf * plant.C;
-  loop.A.block(n + nf, n + nf, nf, nf) = Af;
-  loop.B = Eigen::MatrixXd::Zero(total, m);
-  loop.B.topRows(n) = plant.B * controller.K_0;
-  loop.B.middleRows(n, nf) = Bf * controller.K_0;
-  loop.C = Eigen::MatrixXd::Zero(m, total);
+  loop.A = Eigen::MatrixXd(n + nk, n + nk);
+  loop.A.topLeftCorner(n, n) = plant.A + plant.B * (k.D_z * plant.C);
+  loop.A.topRightCorner(n, nk) = plant.B * k.C;
+  loop.A.bottomLeftCorner(nk, n) = k.B_z * plant.C;
+  loop.A.bottomRightCorner(nk, nk) = k.A;
+  loop.B = Eigen::MatrixXd(n + nk, m);
+  loop.B.topRows(n) = plant.B * k.D_r;
+  loop.B.bottomRows(nk) = k.B_r;
+  loop.C = Eigen::MatrixXd::Zero(m, n + nk);
   loop.C.leftCols(n) = plant.C;
   return loop;
 }

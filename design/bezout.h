@@ -191,9 +191,23 @@ bool StateSpaceBezoutSolutions(const BezoutProblem& problem, const Eigen::Matrix
 
 // ---- Independent verification: the closed loop as a state-space model ----------------------
 
-/// Linear plant (A, B, C, D = 0) with the controller's filters realised in companion form:
-/// state [x (n); xi_u (m q); xi_y (m q)], xi_u channel c holds [s^k / r_q] u_c, k = 0..q-1,
-/// likewise xi_y for y. Input r (m), output y (m). Sizes n + 2 m q.
+/// The controller of eq. 22 on its own, from the plant output z and the command r to the
+/// controller output v, with the filters in companion form: state xi = [xi_u (m q); xi_y (m q)],
+/// xi_u channel c holds [s^k / r_q] v_c and xi_y channel c holds [s^k / r_q] z_c, k = 0..q-1
+/// (q = nu - 1). With D_q [s^q / r_q] = D_q - sum_k a_k D_q [s^k / r_q] (a: r_q's coefficients),
+///   v = G_u xi_u + G_y xi_y + D_q z + K_0 r,   G_u = [C_1 .. C_q],  G_y = [D_k - a_k D_q],
+///   xi_u' = F xi_u + E v,   xi_y' = F xi_y + E z   (F, E: the companion filter of 1/r_q),
+/// so that xi' = A xi + B_z z + B_r r, v = C xi + D_z z + D_r r with
+///   A = [F + E G_u, E G_y; 0, F], B_z = [E D_q; E], B_r = [E K_0; 0], C = [G_u, G_y],
+///   D_z = D_q, D_r = K_0.
+/// Sizes: A 2 m q square, B_z and B_r 2 m q x m, C m x 2 m q, D_z and D_r m x m.
+struct BezoutControllerStateSpace {
+  Eigen::MatrixXd A, B_z, B_r, C, D_z, D_r;
+};
+BezoutControllerStateSpace RealizeBezoutController(const BezoutController& controller);
+
+/// Linear plant (A, B, C, D = 0) closed with the controller of RealizeBezoutController, v = u:
+/// state [x (n); xi_u (m q); xi_y (m q)]. Input r (m), output y (m). Sizes n + 2 m q.
 struct ClosedLoopModel {
   Eigen::MatrixXd A, B, C;
 };
