@@ -6,6 +6,10 @@
 #include "app/command.h"
 #include "core/version.h"
 
+namespace heliadapt::app {
+void RegisterMarginsCommand(CLI::App& app, int* exit_code);  // app/cmd_margins.cc
+}
+
 int main(int argc, char** argv) {
   using namespace heliadapt::app;
   CLI::App app{"heliadapt: trim, linearize, coprime MFD, Bezout and adaptive pole placement for "
@@ -18,6 +22,7 @@ int main(int argc, char** argv) {
   RegisterLinearizeCommand(app, &exit_code);
   RegisterMfdCommand(app, &exit_code);
   RegisterDesignCommand(app, &exit_code);
+  RegisterMarginsCommand(app, &exit_code);
   RegisterScenarioCommands(app, &exit_code);
   RegisterCampaignCommand(app, &exit_code);
   try {
