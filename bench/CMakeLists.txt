@@ -14,3 +14,4 @@ heliadapt_add_benchmark(bench_design SOURCES design_bench.cc LIBS heliadapt::des
 heliadapt_add_benchmark(bench_mfd SOURCES mfd_bench.cc LIBS heliadapt::mfd)
 heliadapt_add_benchmark(bench_linearize SOURCES linearize_bench.cc LIBS heliadapt::linearize)
 heliadapt_add_benchmark(bench_sim SOURCES sim_bench.cc LIBS heliadapt::scenario)
+heliadapt_add_benchmark(bench_margins SOURCES margins_bench.cc LIBS heliadapt::scenario)
