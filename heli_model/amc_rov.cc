@@ -95,7 +95,7 @@ AmcRov AmcRov::FromFile(const std::filesystem::path& file,
                         const std::vector<ParameterPerturbation>& perturbations, AmcRovOptions options) {
   ParameterSource source;
   AmcRovParams params = LoadParameters(file, "amc_rov", kAmcRovParameters, &source);
-  ApplyPerturbations(perturbations, kAmcRovParameters, file.string(), &params, &source);
+  ApplyPerturbations(perturbations, kAmcRovParameters, "amc_rov", file.string(), &params, &source);
   return AmcRov(params, std::move(source), options);
 }
 
