@@ -7,6 +7,7 @@ heliadapt_add_module(scenario
     config.cc
     registry.cc
     builtin_types.cc
+    mrac_family_types.cc
     scenario.cc
     analysis.cc
     stages.cc

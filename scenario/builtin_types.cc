@@ -486,6 +486,7 @@ void RegisterBuiltinControllerTypes(const std::function<void(std::shared_ptr<con
   add(std::make_shared<QuadAltitudeType>("mit_mrac", "seed 000: MIT-rule MRAC on the throttle"));
   add(std::make_shared<QuadAltitudeType>("spr_mrac", "seed 000: Lyapunov (SPR) MRAC on the throttle"));
   add(std::make_shared<QuadAltitudeType>("modified_mrac", "seed 000: MIT MRAC plus a PID on the model error"));
+  RegisterMracFamilyControllerTypes(add);
 }
 
 }  // namespace heliadapt::scenario

@@ -13,6 +13,9 @@ namespace heliadapt::scenario {
 /// Calls `add` for every built-in type, in report order.
 void RegisterBuiltinControllerTypes(const std::function<void(std::shared_ptr<const ControllerType>)>& add);
 
+/// Calls `add` for the MRAC family of seeds 002-004 (scenario/mrac_family_types.cc).
+void RegisterMracFamilyControllerTypes(const std::function<void(std::shared_ptr<const ControllerType>)>& add);
+
 /// Refuses (InputError at `label`) a gain file designed for another model (kind, parameter
 /// file, perturbations, options), another number of operating points, other state or input
 /// names, or another operating point than the scenario's design points.

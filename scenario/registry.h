@@ -15,6 +15,7 @@
 //   full_state_adaptive, lq    the LQ design, adaptive (eqs. 44-47) or fixed
 //   di                         dynamic inversion with integral action
 //   cascade, mit_mrac, spr_mrac, modified_mrac   seed 000's quadrotor altitude laws
+//   mrac, cmrac, vs_mrac, uv_mrac, smooth_sliding, b_mrac, uvc   the MRAC family of seeds 002-004
 // A new law is one new ControllerType registered with RegisterControllerType; nothing else in
 // the scenario library names a type.
 
