@@ -3,6 +3,7 @@
 // altitude figures, the paper's claims, the plots and the failures.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -23,7 +24,14 @@ constexpr double kTieResolutionPercent = 1.0;
 std::string DescribePlant(const model::Plant& plant) {
   const nlohmann::json provenance = plant.ProvenanceJson();
   const nlohmann::json options = provenance.value("options", nlohmann::json::object());
-  std::string text = "`" + provenance.value("name", std::string()) + "`";
+  std::string name = provenance.value("name", std::string());
+  if (name.empty() && provenance.value("kind", std::string()) == "linear") {
+    // An inline plant has no parameter set: say what it is and where it was given.
+    name = (provenance.value("form", std::string()) == "transfer_function" ? "transfer function at " : "linear model at ") +
+           std::filesystem::path(provenance.value("file", std::string())).filename().string() + ":" +
+           std::to_string(provenance.value("line", 0));
+  }
+  std::string text = "`" + name + "`";
   if (options.value("servos", false)) {
     text += options.value("rate_limits", false) ? " with servos and servo rate limits" : " with servos";
   } else if (options.contains("servos")) {
@@ -181,11 +189,17 @@ void ClaimsTable(const Verdict& verdict, std::ostringstream& md) {
                             "verdict", "paper"});
   for (const ClaimCheck& check : verdict.claims) {
     const Claim& c = *check.claim;
+    // Errors of an output are shown in the output's unit (as its tables); percentages, times and
+    // position errors as the metric defines them.
+    const bool output_error = !c.output.empty() && (c.metric == ClaimMetric::kRmsError || c.metric == ClaimMetric::kMaxError ||
+                                                    c.metric == ClaimMetric::kSteadyStateError ||
+                                                    c.metric == ClaimMetric::kRmsModelError);
+    const auto [unit, factor] = output_error ? ShownUnit(verdict, c.output) : std::pair<std::string, double>{"", 1.0};
     table.AddRow({c.text,
                   std::string(ClaimMetricName(c.metric)) + (c.output.empty() ? "" : " of " + c.output) +
-                      (c.phase.empty() ? "" : ", " + c.phase),
-                  c.controller, c.baseline, sim::FormatSignificant(check.controller_value.value_or(kNaN), 3),
-                  sim::FormatSignificant(check.baseline_value.value_or(kNaN), 3),
+                      (unit.empty() || unit == "1" ? "" : " [" + unit + "]") + (c.phase.empty() ? "" : ", " + c.phase),
+                  c.controller, c.baseline, sim::FormatSignificant(check.controller_value.value_or(kNaN) / factor, 3),
+                  sim::FormatSignificant(check.baseline_value.value_or(kNaN) / factor, 3),
                   sim::FormatSignificant(check.reduction ? 100.0 * *check.reduction : kNaN, 3),
                   check.holds() ? (*check.holds() ? "holds" : "does not hold") : "n/a", c.paper});
   }
@@ -237,9 +251,12 @@ std::string WinnersTable(const Verdict& verdict) {
   sim::MarkdownTable table({"output", "metric", "best", "value", "runner-up", "value ", "margin [%]"});
   for (const Ranking& r : verdict.rankings) {
     const bool tie = r.margin_percent < kTieResolutionPercent;
-    table.AddRow({r.output, r.metric, tie ? "tie: " + r.best + ", " + r.runner_up : r.best,
-                  sim::FormatSignificant(r.best_value, 3), r.runner_up, sim::FormatSignificant(r.runner_up_value, 3),
-                  sim::FormatSignificant(r.margin_percent, 3)});
+    // Every ranked metric is an error of the output: shown in the output's unit, as the tables above.
+    const auto [unit, factor] = ShownUnit(verdict, r.output);
+    const std::string suffix = unit.empty() || unit == "1" ? "" : " " + unit;
+    auto shown = [&, factor = factor](double v) { return sim::FormatSignificant(v / factor, 3) + suffix; };
+    table.AddRow({r.output, r.metric, tie ? "tie: " + r.best + ", " + r.runner_up : r.best, shown(r.best_value),
+                  r.runner_up, shown(r.runner_up_value), sim::FormatSignificant(r.margin_percent, 3)});
   }
   return table.ToString();
 }
