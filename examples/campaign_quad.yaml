@@ -12,7 +12,7 @@ trim:
 linearize:
   reduce: {minimal: {mode: check, tol: 1.0e-10}}
 mfd:
-  # Square and minimum phase for the adaptive pole placement (issue 8): z = [w + z,
+  # Square and minimum phase for the adaptive pole placement: z = [w + z,
   # p + 2 phi + 0.2 v, q + 2 theta - 0.2 u, psi], every row relative degree 2, diagonal
   # interactor, det K_p = 805; transmission zeros -4.04, -1, -1 +- 0.98i (twice), least stable
   # real part -1.0 over the mass range 0.38x-1.62x (heliadapt mfd with this box).

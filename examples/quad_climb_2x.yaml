@@ -1,6 +1,7 @@
-# Issue 8 / seed 000 (sec. 5): the Parrot Mambo climbs from 1.5 m to 1.9 m with 2x the design
-# mass, for the seed's fixed cascade, MIT MRAC, SPR MRAC and the modified MRAC, and the paper's
-# augmented adaptive pole placement against its fixed version (postcompensator below).
+# Seed 000 (the reference thesis on modified MRAC for the altitude of a quadrocopter), sec. 5:
+# the Parrot Mambo climbs from 1.5 m to 1.9 m with 2x the design mass, for the seed's fixed
+# cascade, MIT MRAC, SPR MRAC and the modified MRAC, and the paper's augmented adaptive pole
+# placement against its fixed version (postcompensator below).
 # Run: heliadapt compare --config examples/quad_climb_2x.yaml --out out/quad_climb_2x
 model: {params: mambo}
 plant:
@@ -13,7 +14,7 @@ trim:
 linearize:
   reduce: {minimal: {mode: check, tol: 1.0e-10}}
 mfd:
-  # Square and minimum phase for the adaptive pole placement (issue 8): z = [w + z,
+  # Square and minimum phase for the adaptive pole placement: z = [w + z,
   # p + 2 phi + 0.2 v, q + 2 theta - 0.2 u, psi], every row relative degree 2, diagonal
   # interactor, det K_p = 805; transmission zeros -4.04, -1, -1 +- 0.98i (twice), least stable
   # real part -1.0 over the mass range 0.38x-1.62x (heliadapt mfd with this box).

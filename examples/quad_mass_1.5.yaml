@@ -1,10 +1,11 @@
-# Issue 8 / seed 000 (sec. 4-5): the Parrot Mambo holds 1.5 m while its mass is 1.5x the
-# design value (the loops are built around the nominal hover; the simulated plant is heavier
-# from t = 0, like a payload picked up in hover). Compared: the seed's fixed cascade (P on
-# altitude at 40 Hz, PI on vertical speed at 200 Hz), MRAC with the MIT rule, with the
-# Lyapunov/SPR rule, and the modified MRAC (MIT plus PID on the model error, seed eq. 3.25).
-# Also the paper's augmented adaptive pole placement and its fixed version (postcompensator
-# below). Seed's figure at 1.5x: lowest point 1.472 m with modified MRAC against 1.34 m without.
+# Seed 000 (the reference thesis on modified MRAC for the altitude of a quadrocopter), sec. 4-5:
+# the Parrot Mambo holds 1.5 m while its mass is 1.5x the design value (the loops are built
+# around the nominal hover; the simulated plant is heavier from t = 0, like a payload picked up
+# in hover). Compared: the seed's fixed cascade (P on altitude at 40 Hz, PI on vertical speed at
+# 200 Hz), MRAC with the MIT rule, with the Lyapunov/SPR rule, and the modified MRAC (MIT plus
+# PID on the model error, seed eq. 3.25). Also the paper's augmented adaptive pole placement and
+# its fixed version (postcompensator below). Seed's figure at 1.5x: lowest point 1.472 m with
+# modified MRAC against 1.34 m without.
 # Run: heliadapt compare --config examples/quad_mass_1.5.yaml --out out/quad_mass_1.5
 model: {params: mambo}
 plant:
@@ -17,7 +18,7 @@ trim:
 linearize:
   reduce: {minimal: {mode: check, tol: 1.0e-10}}
 mfd:
-  # Square and minimum phase for the adaptive pole placement (issue 8): z = [w + z,
+  # Square and minimum phase for the adaptive pole placement: z = [w + z,
   # p + 2 phi + 0.2 v, q + 2 theta - 0.2 u, psi], every row relative degree 2, diagonal
   # interactor, det K_p = 805; transmission zeros -4.04, -1, -1 +- 0.98i (twice), least stable
   # real part -1.0 over the mass range 0.38x-1.62x (heliadapt mfd with this box).
