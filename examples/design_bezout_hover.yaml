@@ -1,7 +1,8 @@
 # Bezout pole placement at hover (paper eqs. 22-23, 43): the adaptive controller's initial
-# parameters with W_m = H_p, on the blended outputs of method.md step 5 (k = 1), which make
-# every transmission zero stable. Solved with SPQR, verified on the closed-loop state space.
-# Model case (method.md step 4): the interactor of T W_p is not diagonal (degrees 1 1 1 2 2);
+# parameters with W_m = H_p, on outputs that blend attitude and velocity into the rates (k = 1),
+# which make every transmission zero stable. Solved with SPQR, verified on the closed-loop
+# state space.
+# Interactor case: the interactor of T W_p is not diagonal (degrees 1 1 1 2 2);
 # W_c = diag(1, 1, 1/(s+1), 1/(s+1), 1/(s+1)) makes every row of T W_p W_c relative degree 2
 # with L nonsingular (condition 109), so H_p = diag(1/pi_i) after W_c (docs/design.md).
 # Run: heliadapt design --config examples/design_bezout_hover.yaml --out out/design_bezout_hover

@@ -1,7 +1,7 @@
 # Fixed pole-placement baseline at hover (paper IV.A, tasks 3-4): the controller of eq. 22
 # with its parameters frozen (W_m = H_p); same plant and outputs as design_bezout_hover.yaml,
 # which make every transmission zero stable. Solved with SPQR, verified on the closed-loop state space.
-# Model case (method.md step 4): the interactor of T W_p is not diagonal (degrees 1 1 1 2 2);
+# Interactor case: the interactor of T W_p is not diagonal (degrees 1 1 1 2 2);
 # W_c = diag(1, 1, 1/(s+1), 1/(s+1), 1/(s+1)) makes every row of T W_p W_c relative degree 2
 # with L nonsingular (condition 109), so H_p = diag(1/pi_i) after W_c (docs/design.md).
 # Run: heliadapt design --config examples/design_fixed_pp_hover.yaml --out out/design_fixed_pp_hover

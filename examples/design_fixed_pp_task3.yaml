@@ -8,7 +8,7 @@
 # on the rigid-body + flapping model.
 # Throttle 0.7, not 0.6: at 0.6 the +20 % mass plant has no 7.5 ft/s climb trim (w_dot residual
 # 6.7e-3 m/s^2, engine power short), so the uncertainty box could not be checked.
-# Model case (method.md step 4): interactor of T W_p not diagonal (column relative degrees
+# Interactor case: interactor of T W_p not diagonal (column relative degrees
 # 2 2 1 1), W_c = diag(1, 1, 1/(s+1), 1/(s+1)) makes every row relative degree 2 with L
 # nonsingular: diagonal H_p after W_c. nu = 5 (observability index 4; m nu = 20 > n = 16).
 # Run: heliadapt design --config examples/design_bezout_task3.yaml --out out/design_bezout_task3

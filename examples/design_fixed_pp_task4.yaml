@@ -1,10 +1,10 @@
 # Paper task 4 (sec. IV.E): fixed pole-placement baseline (eq. 22, parameters frozen), turn at 5 ft/s, 2.5 deg/s
 # (same gains as design_bezout_task4.yaml), 5 inputs and 5 outputs; the postcompensator blends attitude and velocity into the
-# rate outputs as at hover (method.md step 5), measured outputs only.
+# rate outputs as at hover, measured outputs only.
 # DEVIATION from the paper: servos: false. With the servo dynamics the exact design does not
 # follow W_m at a 1 kHz controller rate (docs/design.md, "Tasks 3 and 4"); this design is on
 # the rigid-body + flapping model (14 states).
-# Model case (method.md step 4): interactor of T W_p not diagonal; W_c = diag(1, 1, 1/(s+1),
+# Interactor case: interactor of T W_p not diagonal; W_c = diag(1, 1, 1/(s+1),
 # 1/(s+1), 1/(s+1)) makes every row relative degree 2 with L nonsingular: diagonal H_p after W_c.
 # Run: heliadapt design --config examples/design_bezout_task4.yaml --out out/design_bezout_task4
 model: {params: xcell60, servos: false}

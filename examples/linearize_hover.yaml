@@ -1,4 +1,4 @@
-# Linear model of the X-Cell 60 at hover (paper eq. 11, method.md step 2): trim first, then the
+# Linear model of the X-Cell 60 at hover (paper eq. 11): trim first, then the
 # exact Jacobian in Euler-angle coordinates, position and fuel dropped where they do not feed
 # back, controllability/observability checked with balancing (SLICOT TB01PD).
 # Run: heliadapt linearize --config examples/linearize_hover.yaml --out out/linearize_hover

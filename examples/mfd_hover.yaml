@@ -1,8 +1,7 @@
-# Right coprime MFD, compensators and minimum phase over an uncertainty box for the X-Cell 60
-# at hover (paper eqs. 24-33; method.md steps 3-5). The postcompensator blends attitude and
-# velocity into the rate outputs (method.md step 5, k = 1), which moves every transmission
-# zero of T Z_p into the left half plane; every corner of the mass/pitch-inertia box is
-# re-trimmed and re-linearized and its zeros checked.
+# Right coprime MFD, compensators and minimum phase over an uncertainty box for the X-Cell 60 at
+# hover (paper eqs. 24-33). The postcompensator blends attitude and velocity into the rate
+# outputs (k = 1), which moves every transmission zero of T Z_p into the left half plane; every
+# corner of the mass/pitch-inertia box is re-trimmed and re-linearized and its zeros checked.
 # Run: heliadapt mfd --config examples/mfd_hover.yaml --out out/mfd_hover
 model: {params: xcell60}
 trim:

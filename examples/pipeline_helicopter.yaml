@@ -1,11 +1,12 @@
 # The README main job (scripts/main_job.sh): the whole pipeline on the default helicopter
 # (X-Cell 60 class) at hover, the paper's method end to end. Trim at hover (1000 m, out of
-# ground effect), exact linearization (14 states), coprime MFD of the blended outputs of
-# method.md step 5 with the precompensator W_c, Bezout pole placement (eq. 43) for the
-# adaptive controller's initial parameters, then the augmented adaptive pole placement
-# (eqs. 34-42, relative degree 2 with W_a) against the fixed pole placement and the full-state
-# LQ, flown on the nonlinear helicopter with 20 % more mass than designed: vertical-speed steps
-# of 5 ft/s (climb), the other tracked outputs held, adaptation stopped at 80 s.
+# ground effect), exact linearization (14 states), coprime MFD of the outputs that blend
+# attitude and velocity into the rates, with the precompensator W_c, Bezout pole placement
+# (eq. 43) for the adaptive controller's initial parameters, then the augmented adaptive pole
+# placement (eqs. 34-42, relative degree 2 with W_a) against the fixed pole placement and the
+# full-state LQ, flown on the nonlinear helicopter with 20 % more mass than designed:
+# vertical-speed steps of 5 ft/s (climb), the other tracked outputs held, adaptation stopped
+# at 80 s.
 # Run: heliadapt pipeline --config examples/pipeline_helicopter.yaml --out out
 model: {params: xcell60}
 plant:
