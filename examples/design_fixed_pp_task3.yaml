@@ -11,7 +11,7 @@
 # Interactor case: interactor of T W_p not diagonal (column relative degrees
 # 2 2 1 1), W_c = diag(1, 1, 1/(s+1), 1/(s+1)) makes every row relative degree 2 with L
 # nonsingular: diagonal H_p after W_c. nu = 5 (observability index 4; m nu = 20 > n = 16).
-# Run: heliadapt design --config examples/design_bezout_task3.yaml --out out/design_bezout_task3
+# Run: heliadapt design --config examples/design_fixed_pp_task3.yaml --out out/design_fixed_pp_task3
 model: {params: xcell60, servos: false}
 trim:
   maneuver:

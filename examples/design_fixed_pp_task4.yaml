@@ -6,7 +6,7 @@
 # the rigid-body + flapping model (14 states).
 # Interactor case: interactor of T W_p not diagonal; W_c = diag(1, 1, 1/(s+1),
 # 1/(s+1), 1/(s+1)) makes every row relative degree 2 with L nonsingular: diagonal H_p after W_c.
-# Run: heliadapt design --config examples/design_bezout_task4.yaml --out out/design_bezout_task4
+# Run: heliadapt design --config examples/design_fixed_pp_task4.yaml --out out/design_fixed_pp_task4
 model: {params: xcell60, servos: false}
 trim:
   maneuver:
