@@ -1,4 +1,4 @@
-# Issue 8: the quadrotor made square and minimum phase for the adaptive pole placement.
+# The Parrot Mambo quadrotor made square and minimum phase for the adaptive pole placement.
 # z = [w + z, p + 2 phi + 0.2 v, q + 2 theta - 0.2 u, psi]: every row relative degree 2, diagonal
 # interactor, det K_p = 805; transmission zeros -4.04, -1, -1 +- 0.98i (twice); the box below
 # (mass x 0.38 .. x 1.62, corners re-trimmed and re-linearized) reports the least stable zero (-1.0).
