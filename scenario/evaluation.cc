@@ -156,6 +156,22 @@ std::optional<bool> ClaimCheck::holds() const {
   return *reduction > 0.0;
 }
 
+ClaimVerdict ClaimCheck::verdict() const {
+  if (!reduction || !std::isfinite(*reduction)) return ClaimVerdict::kNotMeasured;
+  if (std::abs(*reduction) < kTieFraction) return ClaimVerdict::kTie;
+  return *reduction > 0.0 ? ClaimVerdict::kHolds : ClaimVerdict::kDoesNotHold;
+}
+
+const char* ClaimVerdictName(ClaimVerdict verdict) {
+  switch (verdict) {
+    case ClaimVerdict::kHolds: return "holds";
+    case ClaimVerdict::kTie: return "tie";
+    case ClaimVerdict::kDoesNotHold: return "does_not_hold";
+    case ClaimVerdict::kNotMeasured: return "not_measured";
+  }
+  return "not_measured";
+}
+
 const ControllerFigures* Verdict::Find(const std::string& name) const {
   for (const ControllerFigures& figures : controllers) {
     if (figures.name == name) return &figures;

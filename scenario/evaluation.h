@@ -57,11 +57,24 @@ struct ControllerFigures {
 };
 
 /// A claim checked: the two values and the reduction 1 - |controller| / |baseline|.
+/// Two values that differ by less than this fraction of the larger are a tie (the winners
+/// table and the claims): the metrics' own resolution (sampling, settling bands) is coarser.
+inline constexpr double kTieFraction = 0.01;
+
+enum class ClaimVerdict {
+  kHolds,        ///< the controller is better by at least kTieFraction
+  kTie,          ///< |reduction| < kTieFraction
+  kDoesNotHold,  ///< the baseline is better by at least kTieFraction
+  kNotMeasured   ///< a value is missing (a diverged flight, an undefined metric)
+};
+const char* ClaimVerdictName(ClaimVerdict verdict);  ///< "holds", "tie", "does_not_hold", "not_measured"
+
 struct ClaimCheck {
   const Claim* claim = nullptr;
   std::optional<double> controller_value, baseline_value, reduction;
   /// reduction > 0 (the controller does better on this metric), when both values exist.
   std::optional<bool> holds() const;
+  ClaimVerdict verdict() const;
 };
 
 /// Best and runner-up on one metric of one output (whole run).

@@ -101,7 +101,8 @@ nlohmann::json ClaimsJson(const Verdict& verdict) {
                       {"paper", claim.paper}, {"controller_value", Number(check.controller_value)},
                       {"baseline_value", Number(check.baseline_value)},
                       {"reduction_percent", check.reduction ? Number(100.0 * *check.reduction) : nlohmann::json(nullptr)},
-                      {"holds_directionally", holds ? nlohmann::json(*holds) : nlohmann::json(nullptr)}});
+                      {"holds_directionally", holds ? nlohmann::json(*holds) : nlohmann::json(nullptr)},
+                      {"verdict", ClaimVerdictName(check.verdict())}});
   }
   return claims;
 }

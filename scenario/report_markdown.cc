@@ -18,7 +18,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// Who-wins margins below this are ties: metric differences of a percent are within what a
 /// step of the trace interval or a rounding of the design moves.
-constexpr double kTieResolutionPercent = 1.0;
+constexpr double kTieResolutionPercent = 100.0 * kTieFraction;
 
 // Whether a model has the servos (and their rate limits): the designs may leave them out.
 std::string DescribePlant(const model::Plant& plant) {
@@ -182,6 +182,16 @@ void AltitudeTable(const Verdict& verdict, std::ostringstream& md) {
   md << "## Altitude\n\n" << table.ToString() << "\n";
 }
 
+std::string VerdictText(ClaimVerdict verdict) {
+  switch (verdict) {
+    case ClaimVerdict::kHolds: return "holds";
+    case ClaimVerdict::kTie: return "tie (under " + Fixed(kTieResolutionPercent, 0) + " %)";
+    case ClaimVerdict::kDoesNotHold: return "does not hold";
+    case ClaimVerdict::kNotMeasured: return "n/a";
+  }
+  return "n/a";
+}
+
 void ClaimsTable(const Verdict& verdict, std::ostringstream& md) {
   if (verdict.claims.empty()) return;
   md << "## The paper's claims on our model\n\n";
@@ -201,7 +211,7 @@ void ClaimsTable(const Verdict& verdict, std::ostringstream& md) {
                   c.controller, c.baseline, sim::FormatSignificant(check.controller_value.value_or(kNaN) / factor, 3),
                   sim::FormatSignificant(check.baseline_value.value_or(kNaN) / factor, 3),
                   sim::FormatSignificant(check.reduction ? 100.0 * *check.reduction : kNaN, 3),
-                  check.holds() ? (*check.holds() ? "holds" : "does not hold") : "n/a", c.paper});
+                  VerdictText(check.verdict()), c.paper});
   }
   md << table.ToString() << "\n";
 }

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     std::cout << "\n";
   }
   for (const auto& claim : verdict.claims) {
-    std::cout << claim.claim->text << ": " << (claim.holds().value_or(false) ? "holds" : "does not hold") << "\n";
+    std::cout << claim.claim->text << ": " << scenario::ClaimVerdictName(claim.verdict()) << "\n";
   }
   return verdict.failures.empty() ? 0 : 3;
 }
