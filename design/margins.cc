@@ -624,6 +624,52 @@ std::string MarginAnalysis::BriefReport() const {
   return out.str();
 }
 
+TargetCheck CheckTargets(const MarginAnalysis& analysis, const MarginTargets& targets) {
+  HELIADAPT_CHECK(analysis.ok(), "CheckTargets: the analysis failed");
+  TargetCheck check;
+  for (const ChannelMargins& c : analysis.input.channels) {
+    const double gm = std::min(c.gain_margin_upper_db, -c.gain_margin_lower_db);
+    if (gm < check.gain_margin_db) check.gain_margin_db = gm, check.gain_channel = c.channel;
+    if (std::abs(c.phase_margin_deg) < check.phase_margin_deg)
+      check.phase_margin_deg = std::abs(c.phase_margin_deg), check.phase_channel = c.channel;
+    if (c.delay_margin_s < check.delay_margin_s) check.delay_margin_s = c.delay_margin_s, check.delay_channel = c.channel;
+  }
+  const MultiloopDiskMargin& mm = analysis.input.multiloop;
+  check.disk_alpha = mm.computed ? mm.guaranteed.alpha : mm.unstructured.alpha;
+  check.gain_met = check.gain_margin_db >= targets.gain_margin_db;
+  check.phase_met = check.phase_margin_deg >= targets.phase_margin_deg;
+  check.delay_met = check.delay_margin_s >= targets.delay_margin_s;
+  check.disk_met = check.disk_alpha >= targets.disk_alpha;
+  return check;
+}
+
+std::string MarginsOneLine(const MarginAnalysis& analysis, const MarginTargets& targets) {
+  std::ostringstream out;
+  if (!analysis.ok()) {
+    out << "margins: " << MarginTerminationName(analysis.termination) << (analysis.message.empty() ? "" : ": ")
+        << analysis.message;
+    return out.str();
+  }
+  const TargetCheck c = CheckTargets(analysis, targets);
+  const DiskRange disk = DiskFromAlpha(c.disk_alpha);
+  out << "margins at the plant input: worst GM " << Format(c.gain_margin_db) << " dB (" << c.gain_channel << "), PM "
+      << Format(c.phase_margin_deg) << " deg (" << c.phase_channel << "), delay "
+      << Format(1e3 * c.delay_margin_s) << " ms (" << c.delay_channel << "); all inputs at once disk alpha "
+      << Format(c.disk_alpha) << " (+-" << Format(disk.gain_db) << " dB, +-" << Format(disk.phase_deg) << " deg)";
+  std::vector<std::string> missed;
+  if (!c.gain_met) missed.push_back("gain " + Format(targets.gain_margin_db) + " dB");
+  if (!c.phase_met) missed.push_back("phase " + Format(targets.phase_margin_deg) + " deg");
+  if (!c.delay_met) missed.push_back("delay " + Format(1e3 * targets.delay_margin_s) + " ms");
+  if (!c.disk_met) missed.push_back("disk alpha " + Format(targets.disk_alpha));
+  if (missed.empty()) {
+    out << "; every target met";
+  } else {
+    out << "; targets missed:";
+    for (std::size_t k = 0; k < missed.size(); ++k) out << (k ? ", " : " ") << missed[k];
+  }
+  return out.str();
+}
+
 nlohmann::json MarginAnalysisToJson(const MarginAnalysis& analysis, const MarginTargets& targets) {
   nlohmann::json j = {{"termination", MarginTerminationName(analysis.termination)},
                       {"message", analysis.message},
@@ -637,22 +683,15 @@ nlohmann::json MarginAnalysisToJson(const MarginAnalysis& analysis, const Margin
   j["plant_input"] = LoopJson(analysis.input);
   j["plant_output"] = LoopJson(analysis.output);
   // Targets on the plant-input loop: the worst channel and the multiloop disk.
-  double gm = kInf, pm = kInf, delay = kInf;
-  for (const ChannelMargins& c : analysis.input.channels) {
-    gm = std::min({gm, c.gain_margin_upper_db, -c.gain_margin_lower_db});
-    pm = std::min(pm, std::abs(c.phase_margin_deg));
-    delay = std::min(delay, c.delay_margin_s);
-  }
-  const MultiloopDiskMargin& mm = analysis.input.multiloop;
-  const double alpha = mm.computed ? mm.guaranteed.alpha : mm.unstructured.alpha;
-  auto target = [](double required, double measured) {
-    return nlohmann::json{{"required", required}, {"measured", Number(measured)}, {"met", measured >= required}};
+  const TargetCheck check = CheckTargets(analysis, targets);
+  auto target = [](double required, double measured, bool met) {
+    return nlohmann::json{{"required", required}, {"measured", Number(measured)}, {"met", met}};
   };
   j["targets"] = {{"where", "plant_input"},
-                  {"gain_margin_db", target(targets.gain_margin_db, gm)},
-                  {"phase_margin_deg", target(targets.phase_margin_deg, pm)},
-                  {"disk_alpha", target(targets.disk_alpha, alpha)},
-                  {"delay_margin_s", target(targets.delay_margin_s, delay)}};
+                  {"gain_margin_db", target(targets.gain_margin_db, check.gain_margin_db, check.gain_met)},
+                  {"phase_margin_deg", target(targets.phase_margin_deg, check.phase_margin_deg, check.phase_met)},
+                  {"disk_alpha", target(targets.disk_alpha, check.disk_alpha, check.disk_met)},
+                  {"delay_margin_s", target(targets.delay_margin_s, check.delay_margin_s, check.delay_met)}};
   return j;
 }
 

@@ -174,6 +174,23 @@ struct MarginTargets {
   double delay_margin_s = 0.020;
 };
 
+/// The worst channel of the plant-input loop on each target, and the multiloop disk.
+struct TargetCheck {
+  double gain_margin_db = std::numeric_limits<double>::infinity();  ///< min over channels of GM+ and -GM-
+  double phase_margin_deg = std::numeric_limits<double>::infinity();  ///< min |PM|
+  double delay_margin_s = std::numeric_limits<double>::infinity();
+  double disk_alpha = std::numeric_limits<double>::infinity();  ///< multiloop (unstructured when mu is off)
+  std::string gain_channel, phase_channel, delay_channel;     ///< where each worst value is
+  bool gain_met = false, phase_met = false, delay_met = false, disk_met = false;
+  bool all_met() const { return gain_met && phase_met && delay_met && disk_met; }
+};
+/// Needs analysis.ok().
+TargetCheck CheckTargets(const MarginAnalysis& analysis, const MarginTargets& targets = {});
+
+/// One line for design summaries: the worst plant-input channel on each target, the multiloop
+/// disk and which targets are missed (or the termination when the analysis failed).
+std::string MarginsOneLine(const MarginAnalysis& analysis, const MarginTargets& targets = {});
+
 /// JSON (infinite margins as null, with the meaning in docs/margins.md). `targets` adds a
 /// "targets" object: each target, the worst measured value and whether it is met.
 nlohmann::json MarginAnalysisToJson(const MarginAnalysis& analysis, const MarginTargets& targets = {});
