@@ -7,9 +7,7 @@
 // `controllers:` and writes their gain files, as the pipeline does. A design that cannot be
 // done exits 3 with the reason after design.json holds what was computed.
 #include "app/command.h"
-#include "design/controller_realization.h"
 #include "design/gain_file.h"
-#include "design/margins.h"
 #include "design/mat_export.h"
 #include "scenario/config.h"
 #include "scenario/report.h"
@@ -20,16 +18,8 @@ namespace heliadapt::app {
 namespace {
 
 std::string DesignSection(const scenario::Scenario& prepared, const CommandContext& context, nlohmann::json& report) {
-  scenario::DesignStage stage = scenario::RunDesignStage(prepared);
-  // The designed loop's stability margins on the linear model (docs/margins.md; `margins:` sets the analysis).
-  design::MarginOptions margin_options;
-  if (const auto node = context.config->OptionalChild("margins")) margin_options = design::ReadMarginOptions(*node);
-  for (std::size_t k = 0; k < stage.points.size(); ++k)
-    if (design::PointDesign& d = stage.points[k]; d.ok)
-      d.report["margins"] = design::MarginAnalysisToJson(design::AnalyzeMargins(
-          design::RealizeDesignedLoop(prepared.points()[k].linear.model,
-                                      design::DesignKindName(prepared.config().design->spec.kind), d.controller, d.point),
-          margin_options));
+  // The stage adds the designed loop's stability margins (docs/margins.md) unless `margins:` says not to.
+  const scenario::DesignStage stage = scenario::RunDesignStage(prepared);
   report.update(scenario::DesignStageJson(stage));
   std::string summary = scenario::DesignStageSummary(stage);
   if (!stage.ok) throw NumericalFailure(stage.failure, stage.message);

@@ -12,7 +12,6 @@
 #include "app/command.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "design/controller_realization.h"
 #include "design/margins.h"
 #include "scenario/config.h"
 #include "scenario/report.h"
@@ -21,6 +20,45 @@
 
 namespace heliadapt::app {
 
+namespace {
+
+struct MarginsSummary {
+  nlohmann::json points = nlohmann::json::array();  ///< one entry per design point
+  std::string text;                                 ///< margins.txt
+  std::string failure, message;                     ///< the first failed design or unstable loop
+};
+
+// margins.json's entries and margins.txt from the design stage (which computed the margins).
+MarginsSummary Summarize(const scenario::DesignStage& stage) {
+  MarginsSummary out;
+  std::ostringstream text;
+  for (std::size_t k = 0; k < stage.points.size(); ++k) {
+    const std::string label = stage.scheduled ? "point " + std::to_string(k) : "";
+    const design::PointDesign& d = stage.points[k];
+    nlohmann::json entry = {{"design_ok", d.ok}, {"design_summary", d.summary}};
+    if (stage.scheduled) entry["point_index"] = k;
+    if (!d.ok || !stage.margins[k]) {
+      entry["design_failure"] = {{"reason", d.failure}, {"message", d.message}};
+      if (out.failure.empty()) out.failure = d.failure, out.message = label + " design failed: " + d.message;
+      text << label << (label.empty() ? "" : ": ") << "design failed: " << d.failure << "\n";
+      out.points.push_back(entry);
+      continue;
+    }
+    const design::MarginAnalysis& margins = *stage.margins[k];
+    entry["margins"] = d.report["margins"];
+    out.points.push_back(entry);
+    text << (label.empty() ? "" : label + ": ") << margins.BriefReport();
+    if (!margins.ok() && out.failure.empty()) {
+      out.failure = design::MarginTerminationName(margins.termination);
+      out.message = label + " " + margins.message;
+    }
+  }
+  out.text = text.str();
+  return out;
+}
+
+}  // namespace
+
 void RegisterMarginsCommand(CLI::App& app, int* exit_code) {
   CLI::App* command = app.add_subcommand("margins", "stability margins (gain, phase, delay, disk) of a designed loop");
   CommonOptions& options = AddCommonOptions(*command, true);
@@ -28,50 +66,22 @@ void RegisterMarginsCommand(CLI::App& app, int* exit_code) {
     *exit_code = RunCommand("margins", options, [](const CommandContext& context, nlohmann::json& report) {
       const scenario::ScenarioConfig config = scenario::ReadScenarioConfig(*context.config, {scenario::Stage::kDesign, {}, {}});
       if (!config.design) throw context.config->Error("design", "heliadapt margins needs a design: section");
-      design::MarginOptions margin_options;
-      if (const auto node = context.config->OptionalChild("margins")) margin_options = design::ReadMarginOptions(*node);
+      if (!config.margins) throw context.config->Error("margins.enabled", "heliadapt margins computes the margins");
       context.FinishReadingConfig();
       const scenario::Scenario prepared = scenario::Scenario::Prepare(config);
       if (const nlohmann::json trim = scenario::TrimJson(prepared); !trim.is_null()) report["trim"] = trim;
       if (!prepared.ok()) throw NumericalFailure(prepared.failure(), prepared.message());
       const scenario::DesignStage stage = scenario::RunDesignStage(prepared);
-      const std::string kind = design::DesignKindName(config.design->spec.kind);
-      report["kind"] = kind;
-
-      std::ostringstream summary;
-      nlohmann::json points = nlohmann::json::array();
-      std::string failure, failure_message;
-      for (std::size_t k = 0; k < stage.points.size(); ++k) {
-        const std::string label = stage.scheduled ? "point " + std::to_string(k) : "";
-        const design::PointDesign& d = stage.points[k];
-        nlohmann::json entry = {{"design_ok", d.ok}, {"design_summary", d.summary}};
-        if (stage.scheduled) entry["point_index"] = k;
-        if (!d.ok) {
-          entry["design_failure"] = {{"reason", d.failure}, {"message", d.message}};
-          if (failure.empty()) failure = d.failure, failure_message = label + " design failed: " + d.message;
-          summary << label << (label.empty() ? "" : ": ") << "design failed: " << d.failure << "\n";
-          points.push_back(entry);
-          continue;
-        }
-        const linearize::LinearModel& model = prepared.points()[k].linear.model;
-        const design::DesignedLoop loop = design::RealizeDesignedLoop(model, kind, d.controller, d.point, "design");
-        const design::MarginAnalysis margins = design::AnalyzeMargins(loop, margin_options);
-        entry["controller_states"] = loop.controller.num_states();
-        entry["measured_signals"] = loop.plant.outputs.Names();
-        entry["margins"] = design::MarginAnalysisToJson(margins);
-        points.push_back(entry);
-        summary << (label.empty() ? "" : label + ": ") << margins.BriefReport();
-        if (!margins.ok() && failure.empty())
-          failure = design::MarginTerminationName(margins.termination), failure_message = label + " " + margins.message;
-      }
+      report["kind"] = design::DesignKindName(config.design->spec.kind);
+      const MarginsSummary margins = Summarize(stage);
       if (stage.scheduled) {
-        report["points"] = points;
+        report["points"] = margins.points;
       } else {
-        report.update(points.front());
+        report.update(margins.points.front());
       }
-      WriteFileAtomically(context.write_dir / "margins.txt", summary.str());
-      if (!failure.empty()) throw NumericalFailure(failure, failure_message);
-      return summary.str() + "summary: " + (context.out_dir / "margins.txt").string();
+      WriteFileAtomically(context.write_dir / "margins.txt", margins.text);
+      if (!margins.failure.empty()) throw NumericalFailure(margins.failure, margins.message);
+      return margins.text + "summary: " + (context.out_dir / "margins.txt").string();
     });
   });
 }

@@ -81,6 +81,7 @@ std::string RunScenario(const std::string& name, const ScenarioArguments& argume
 
   const scenario::Designs designs = prepared.Design();
   scenario::WriteGainFiles(designs, config, context.write_dir);
+  summary += scenario::MarginsSummary(designs);
   std::optional<scenario::Draw> draw;
   if (arguments.sample >= 0) {
     if (!config.campaign) throw context.config->Error("campaign", "--sample replays a draw of the campaign: section");

@@ -69,4 +69,5 @@ void RegisterMfdCommand(CLI::App& app, int* exit_code);
 void RegisterDesignCommand(CLI::App& app, int* exit_code);
 void RegisterScenarioCommands(CLI::App& app, int* exit_code);
 void RegisterCampaignCommand(CLI::App& app, int* exit_code);
+void RegisterMarginsCommand(CLI::App& app, int* exit_code);
 }  // namespace heliadapt::app

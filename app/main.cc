@@ -6,10 +6,6 @@
 #include "app/command.h"
 #include "core/version.h"
 
-namespace heliadapt::app {
-void RegisterMarginsCommand(CLI::App& app, int* exit_code);  // app/cmd_margins.cc
-}
-
 int main(int argc, char** argv) {
   using namespace heliadapt::app;
   CLI::App app{"heliadapt: trim, linearize, coprime MFD, Bezout and adaptive pole placement for "

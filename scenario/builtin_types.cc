@@ -109,6 +109,7 @@ class LinearDesignType : public ControllerType {
       design.bezout.postcompensator = context.postcompensator;
       design::PointDesign& d = result.points.emplace_back(design::DesignPoint(model, design));
       if (scheduled) d.point.schedule_value = static_cast<double>(k), d.report["schedule_value"] = static_cast<double>(k);
+      if (d.ok && context.margins) result.margins.push_back(AddMargins(model, options.design.kind, *context.margins, &d));
       if (k == 0) result.summary = d.summary;
       if (!d.ok) {
         result.failure = d.failure;

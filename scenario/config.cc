@@ -459,6 +459,10 @@ ScenarioConfig ReadScenarioConfig(const ConfigNode& config, const ReadOptions& o
   read.mfd.postcompensator_location = {config.file(), 0, "mfd.postcompensator"};
   if (const auto mfd = config.OptionalChild("mfd")) read.mfd = ReadMfdSection(*mfd);
   if (const auto design = config.OptionalChild("design")) read.design = ReadDesignSection(*design, *read.design_plant);
+  if (const auto margins = config.OptionalChild("margins")) {
+    read.margins.reset();
+    if (margins->Get<bool>("enabled", true)) read.margins = design::ReadMarginOptions(*margins);
+  }
 
   std::vector<std::pair<std::string, double>> noise_std;
   if (has_scenario) {

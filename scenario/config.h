@@ -27,6 +27,7 @@
 #include "core/config.h"
 #include "design/design.h"
 #include "design/gain_file.h"
+#include "design/margins.h"
 #include "heli_model/model_factory.h"
 #include "linearize/linearize.h"
 #include "mfd/mfd.h"
@@ -106,6 +107,9 @@ struct ScenarioConfig {
   std::optional<DesignSection> design;
   std::optional<ScenarioSpec> scenario;            ///< `scenario:` with `simulation:`
   std::optional<CampaignSpec> campaign;            ///< `campaign:` (scenario/campaign.h)
+  /// `margins:`: the stability margins of every linear design (docs/margins.md), computed
+  /// with the design unless `margins: {enabled: false}`.
+  std::optional<design::MarginOptions> margins = design::MarginOptions{};
   std::vector<ControllerEntry> controllers;        ///< in file order
   bool subset = false;  ///< `controllers` holds only the entry ReadOptions::only selected
   /// The configuration as read, defaults filled in (reports and gain files echo it).

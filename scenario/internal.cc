@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/error.h"
+
 namespace heliadapt::scenario {
 
 std::string JoinNames(const std::vector<std::string>& names) {
@@ -40,6 +42,17 @@ std::string Fixed(double value, int digits) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(digits) << value;
   return out.str();
+}
+
+design::MarginAnalysis AddMargins(const linearize::LinearModel& model, design::DesignKind kind, const design::MarginOptions& options,
+                design::PointDesign* d) {
+  HELIADAPT_CHECK(d->ok, "AddMargins: the design failed");
+  const design::DesignedLoop loop =
+      design::RealizeDesignedLoop(model, design::DesignKindName(kind), d->controller, d->point, "design");
+  const design::MarginAnalysis margins = design::AnalyzeMargins(loop, options);
+  d->report["margins"] = design::MarginAnalysisToJson(margins);
+  d->summary += "\n" + design::MarginsOneLine(margins);
+  return margins;
 }
 
 }  // namespace heliadapt::scenario

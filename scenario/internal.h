@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/config.h"
+#include "design/design.h"
+#include "design/margins.h"
 #include "heli_model/plant.h"
 
 namespace heliadapt::scenario {
@@ -23,6 +25,13 @@ std::string SignalUnit(const model::Plant& plant, const std::string& name);
 /// A file name written under --out: relative, inside the folder (no "..", not absolute, not
 /// empty when given). InputError at `key` otherwise.
 std::string ReadOutputFileName(const ConfigNode& node, const std::string& key, const std::string& default_value);
+
+/// The stability margins of a successful point design on the linear model it was designed on
+/// (the loop with the design's initial or fixed gains, docs/margins.md): into d->report
+/// ["margins"] and a line of d->summary (design::MarginsOneLine). A loop the analysis
+/// finds unstable is reported there (its termination), not thrown. Returns the analysis.
+design::MarginAnalysis AddMargins(const linearize::LinearModel& model, design::DesignKind kind, const design::MarginOptions& options,
+                design::PointDesign* d);
 
 /// `value` with `digits` decimals.
 std::string Fixed(double value, int digits);

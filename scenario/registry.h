@@ -32,6 +32,7 @@
 #include "core/signals.h"
 #include "design/design.h"
 #include "design/gain_file.h"
+#include "design/margins.h"
 #include "heli_model/plant.h"
 #include "linearize/linearize.h"
 #include "mfd/mfd.h"
@@ -91,6 +92,8 @@ struct DesignContext {
   std::vector<std::string> postcompensator_names;  ///< names of the rows of T
   Eigen::MatrixXd postcompensator;              ///< T over the linear model's outputs (may be empty)
   mfd::MfdOptions mfd_options;
+  /// The margins every linear design reports (null: none are computed).
+  const design::MarginOptions* margins = nullptr;
   SignalLayout measured;                        ///< what the simulated plant measures
   double controller_rate_hz = 100.0;
   /// Design provenance written into gain files (the resolved linearize: and mfd: sections).
@@ -108,6 +111,9 @@ struct ControllerDesign {
   std::vector<design::PointDesign> points;  ///< the design at each point (empty when loaded)
   std::filesystem::path loaded_from;     ///< the gain file flown instead of a design (else empty)
   std::string summary;
+  /// The stability margins of the designed loop at each point (docs/margins.md), when the
+  /// scenario computes them; empty for laws without a linear design and loaded gain files.
+  std::vector<design::MarginAnalysis> margins;
 };
 
 /// Facts about a built controller for the reports (what the adapt::Controller interface does

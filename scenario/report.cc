@@ -220,6 +220,27 @@ WrittenReports WriteReports(const Verdict& verdict, const std::filesystem::path&
   return written;
 }
 
+std::string MarginsSummary(const Designs& designs) {
+  std::string text;
+  for (const ControllerDesign& d : designs.controllers) {
+    if (d.margins.empty()) continue;
+    // The point whose worst plant-input channel has the smallest gain margin.
+    const design::MarginAnalysis* worst = &d.margins.front();
+    double worst_gm = std::numeric_limits<double>::infinity();
+    for (const design::MarginAnalysis& m : d.margins) {
+      if (!m.ok()) {
+        worst = &m;
+        break;
+      }
+      if (const double gm = design::CheckTargets(m).gain_margin_db; gm < worst_gm) worst_gm = gm, worst = &m;
+    }
+    text += d.name + ": " + design::MarginsOneLine(*worst);
+    if (d.margins.size() > 1) text += " (the worst of " + std::to_string(d.margins.size()) + " design points)";
+    text += "\n";
+  }
+  return text;
+}
+
 std::string SummaryText(const Verdict& verdict, const WrittenReports& written, const std::filesystem::path& out_dir) {
   std::ostringstream summary;
   for (const ControllerFigures& c : verdict.controllers) {

@@ -46,6 +46,10 @@ std::vector<std::pair<std::string, std::filesystem::path>> WriteGainFiles(const 
                                                                           const ScenarioConfig& config,
                                                                           const std::filesystem::path& out_dir);
 
+/// One line per designed controller with the margins of its loop (the first design point;
+/// "worst over N points" for a schedule); empty when no design computed them.
+std::string MarginsSummary(const Designs& designs);
+
 /// The human summary of a comparison: one line per controller, then the files.
 std::string SummaryText(const Verdict& verdict, const WrittenReports& written, const std::filesystem::path& out_dir);
 

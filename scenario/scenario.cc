@@ -103,6 +103,7 @@ Scenario Scenario::Prepare(const ScenarioConfig& config) {
     context.postcompensator = config.mfd.postcompensator.Matrix(nominal.linear.model.outputs);
   }
   context.mfd_options = config.mfd.options;
+  context.margins = config.margins ? &*config.margins : nullptr;
   context.linearize_section = config.resolved.value("linearize", nlohmann::json::object());
   context.mfd_section = config.resolved.value("mfd", nlohmann::json::object());
   if (config.scenario) {

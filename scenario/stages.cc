@@ -7,6 +7,7 @@
 #include "core/version.h"
 #include "design/gain_schedule.h"
 #include "linearize/linearize.h"
+#include "scenario/internal.h"
 #include "scenario/report.h"
 
 namespace heliadapt::scenario {
@@ -110,6 +111,8 @@ DesignStage RunDesignStage(const Scenario& scenario) {
       d.point.schedule_value = section.schedule_state < 0 ? static_cast<double>(k) : at.x0[section.schedule_state];
       d.report["schedule_value"] = *d.point.schedule_value;
     }
+    stage.margins.emplace_back();
+    if (d.ok && config.margins) stage.margins.back() = AddMargins(at.linear.model, section.spec.kind, *config.margins, &d);
     if (!d.ok && stage.failure.empty()) stage.failure = d.failure, stage.message = d.message;
   }
   if (!stage.failure.empty()) return stage;

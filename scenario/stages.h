@@ -12,6 +12,7 @@
 
 #include "design/design.h"
 #include "design/gain_file.h"
+#include "design/margins.h"
 #include "scenario/config.h"
 #include "scenario/scenario.h"
 #include "trim/trim.h"
@@ -41,6 +42,9 @@ struct DesignStage {
   std::string failure, message;
   bool scheduled = false;
   std::vector<design::PointDesign> points;
+  /// The margins of each point's loop (docs/margins.md), when the configuration asks for them
+  /// (the default) and the point designed; also in each point's report.
+  std::vector<std::optional<design::MarginAnalysis>> margins;
   std::optional<design::GainFile> gains;  ///< set when every point designed
 };
 DesignStage RunDesignStage(const Scenario& scenario);
