@@ -138,7 +138,11 @@ TEST(MracFamilyCli, RefusesPlantsWhereTheAssumptionsFail) {
   const CliResult missing = run(replaced("  vs_mrac:\n    reference: [{num: [1], den: [1, 2]}]\n", "  vs_mrac:\n"));
   EXPECT_EQ(missing.exit_code, 2) << missing.err;
   EXPECT_NE(missing.err.find("reference"), std::string::npos) << missing.err;
-  EXPECT_FALSE(fs::exists(dir + "/out/compare.json"));
+  // The command's report says why; nothing was flown.
+  const auto report = nlohmann::json::parse(ReadText(dir + "/out/compare.json"));
+  EXPECT_EQ(report["ok"], false);
+  EXPECT_FALSE(fs::exists(dir + "/out/report.md"));
+  EXPECT_FALSE(fs::exists(dir + "/out/traces"));
   fs::remove_all(dir);
 }
 

@@ -129,6 +129,19 @@ TEST(ScenarioCli, PipelineWritesEveryStage) {
   EXPECT_LT(bias("adaptive"), 0.2 * bias("fixed_pp"));
   EXPECT_EQ(compare["controllers"]["adaptive"]["num_parameters"], 250);  // m = 5, nu = 5: 2 m^2 nu
 
+  // Every designed loop's stability margins, printed and in the design report: the hover pole
+  // placement's roll cyclic +1.18 dB / 9.9 deg and multiloop disk alpha 0.124, as measured
+  // independently from its gain file (tests/design/margins_cli_test.cc); LQ meets every target.
+  EXPECT_NE(r.out.find("fixed_pp: margins at the plant input: worst GM 1.18 dB (U_rcyc), PM 9.91 deg (U_rcyc)"),
+            std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("disk alpha 0.124"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("lq: margins at the plant input"), std::string::npos) << r.out;
+  const auto design_report = Report(out + "/design.json");
+  const auto& targets = design_report["controllers"]["lq"]["margins"]["targets"];
+  ASSERT_TRUE(targets.is_object()) << design_report["controllers"]["lq"].dump().substr(0, 400);
+  EXPECT_EQ(targets["phase_margin_deg"]["met"], true);
+  EXPECT_EQ(design_report["controllers"]["fixed_pp"]["margins"]["targets"]["gain_margin_db"]["met"], false);
+
   // Every earlier command reads the pipeline's own file and computes exactly what it flew.
   const std::string again = MakeTempDir("e2e_pipeline_stages");
   const std::string config = SourcePath("examples/pipeline_helicopter.yaml");
