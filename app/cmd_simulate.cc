@@ -19,6 +19,7 @@
 #include "scenario/report.h"
 #include "scenario/scenario.h"
 #include "scenario/stages.h"
+#include "scenario/time_margins.h"
 
 namespace heliadapt::app {
 namespace {
@@ -97,7 +98,16 @@ std::string RunScenario(const std::string& name, const ScenarioArguments& argume
     throw NumericalFailure("hover_infeasible", "the simulated quadrotor cannot hover: " + flown.hover.message +
                                                    "; no controller was simulated");
   }
-  const scenario::Verdict verdict = scenario::Evaluate(flown, config);
+  scenario::Verdict verdict = scenario::Evaluate(flown, config);
+  // Measured on the scenario's simulated plant, so not for the replay of a campaign draw.
+  if (config.time_margins && !draw) {
+    for (const scenario::ControllerDesign& d : designs.controllers) {
+      if (!d.ok) continue;
+      verdict.time_margins.push_back(
+          scenario::MeasureTimeDomainMargins(prepared, *config.FindController(d.name), d, *config.time_margins));
+      summary += verdict.time_margins.back().BriefReport() + "\n";
+    }
+  }
   const scenario::WrittenReports written =
       scenario::WriteReports(verdict, context.write_dir, mfd ? scenario::StagesMarkdown(prepared, *mfd, designs) : "");
   report.update(scenario::CompareJson(verdict, context.out_dir, &written));

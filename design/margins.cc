@@ -652,9 +652,11 @@ std::string MarginsOneLine(const MarginAnalysis& analysis, const MarginTargets& 
   }
   const TargetCheck c = CheckTargets(analysis, targets);
   const DiskRange disk = DiskFromAlpha(c.disk_alpha);
-  out << "margins at the plant input: worst GM " << Format(c.gain_margin_db) << " dB (" << c.gain_channel << "), PM "
-      << Format(c.phase_margin_deg) << " deg (" << c.phase_channel << "), delay "
-      << Format(1e3 * c.delay_margin_s) << " ms (" << c.delay_channel << "); all inputs at once disk alpha "
+  // A channel name only where a finite worst value has one.
+  auto at = [](const std::string& channel) { return channel.empty() ? std::string() : " (" + channel + ")"; };
+  out << "margins at the plant input: worst GM " << Format(c.gain_margin_db) << " dB" << at(c.gain_channel) << ", PM "
+      << Format(c.phase_margin_deg) << " deg" << at(c.phase_channel) << ", delay " << Format(1e3 * c.delay_margin_s)
+      << " ms" << at(c.delay_channel) << "; all inputs at once disk alpha "
       << Format(c.disk_alpha) << " (+-" << Format(disk.gain_db) << " dB, +-" << Format(disk.phase_deg) << " deg)";
   std::vector<std::string> missed;
   if (!c.gain_met) missed.push_back("gain " + Format(targets.gain_margin_db) + " dB");

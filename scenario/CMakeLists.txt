@@ -18,5 +18,6 @@ heliadapt_add_module(scenario
     campaign.cc
     campaign_report.cc
     campaign_output.cc
+    time_margins.cc
   DEPENDS heliadapt::sim
   PRIVATE_DEPENDS Boost::headers)

@@ -462,6 +462,9 @@ ScenarioConfig ReadScenarioConfig(const ConfigNode& config, const ReadOptions& o
   if (const auto margins = config.OptionalChild("margins")) {
     read.margins.reset();
     if (margins->Get<bool>("enabled", true)) read.margins = design::ReadMarginOptions(*margins);
+    if (const auto time_domain = margins->OptionalChild("time_domain")) {
+      read.time_margins = ReadTimeMarginOptions(*time_domain);
+    }
   }
 
   std::vector<std::pair<std::string, double>> noise_std;

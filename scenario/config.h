@@ -34,6 +34,7 @@
 #include "scenario/campaign.h"
 #include "scenario/registry.h"
 #include "scenario/spec.h"
+#include "scenario/time_margins.h"
 #include "trim/trim.h"
 
 namespace heliadapt::scenario {
@@ -110,6 +111,8 @@ struct ScenarioConfig {
   /// `margins:`: the stability margins of every linear design (docs/margins.md), computed
   /// with the design unless `margins: {enabled: false}`.
   std::optional<design::MarginOptions> margins = design::MarginOptions{};
+  /// `margins.time_domain:` the time-domain margins compare and pipeline fly (none when absent).
+  std::optional<TimeMarginOptions> time_margins;
   std::vector<ControllerEntry> controllers;        ///< in file order
   bool subset = false;  ///< `controllers` holds only the entry ReadOptions::only selected
   /// The configuration as read, defaults filled in (reports and gain files echo it).

@@ -95,6 +95,8 @@ struct Verdict {
   std::vector<Phase> cycles;
   /// Designs that failed and runs that diverged, one line each (empty: all ok).
   std::vector<std::string> failures;
+  /// The time-domain margins (scenario/time_margins.h), when measured: one per controller.
+  std::vector<TimeDomainMargins> time_margins;
   const ControllerFigures* Find(const std::string& name) const;
 };
 

@@ -161,6 +161,9 @@ nlohmann::json CompareJson(const Verdict& verdict, const std::filesystem::path& 
     } else if (c.flight) {
       FlightJson(c, *config.sim_plant, out_dir, &entry);
     }
+    for (const TimeDomainMargins& m : verdict.time_margins) {
+      if (m.controller == c.name) entry["time_domain_margins"] = TimeDomainMarginsJson(m);
+    }
     controllers[c.name] = entry;
   }
   const double stop = spec.options.adaptation_stop_s;

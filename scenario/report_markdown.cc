@@ -182,6 +182,28 @@ void AltitudeTable(const Verdict& verdict, std::ostringstream& md) {
   md << "## Altitude\n\n" << table.ToString() << "\n";
 }
 
+// The time-domain margins flown on the nonlinear plant, one row per controller.
+void TimeMarginsTable(const Verdict& verdict, std::ostringstream& md) {
+  if (verdict.time_margins.empty()) return;
+  md << "## Time-domain margins on the nonlinear plant\n\nThe extra delay at every plant input, and the gains on "
+        "every input's deviation from trim, at which the closed loop first diverges (bisection; the largest "
+        "bounded value, then where it diverged).\n\n";
+  sim::MarkdownTable table({"controller", "input delay [ms]", "gain up", "gain down", "flights"});
+  auto show = [](const TimeMargin& m, double factor, const char* relation = ">= ") {
+    if (m.beyond_limit) return relation + sim::FormatSignificant(m.bounded * factor, 3) + " (search limit)";
+    return sim::FormatSignificant(m.bounded * factor, 3) + " (diverges " + sim::FormatSignificant(m.diverged * factor, 3) + ")";
+  };
+  for (const TimeDomainMargins& m : verdict.time_margins) {
+    if (!m.nominal_bounded) {
+      table.AddRow({m.controller, "diverges unperturbed", "-", "-", std::to_string(m.flights)});
+      continue;
+    }
+    table.AddRow({m.controller, show(m.delay_s, 1e3), show(m.gain_up, 1.0), show(m.gain_down, 1.0, "<= "),
+                  std::to_string(m.flights)});
+  }
+  md << table.ToString() << "\n";
+}
+
 std::string VerdictText(ClaimVerdict verdict) {
   switch (verdict) {
     case ClaimVerdict::kHolds: return "holds";
@@ -284,6 +306,7 @@ std::string ReportMarkdown(const Verdict& verdict, const WrittenReports& written
   EffortTable(verdict, md);
   PositionTables(verdict, md);
   AltitudeTable(verdict, md);
+  TimeMarginsTable(verdict, md);
   ClaimsTable(verdict, md);
   if (!written.plots.empty()) {
     md << "## Plots\n\n";
