@@ -52,6 +52,10 @@ scenario:
        paper: "task 3: adaptive better than fixed, learned after the stop"}
     - {text: "steady-state bias in w reduced against LQ (after the stop)", metric: steady_state_error, output: w,
        phase: after_stop, controller: adaptive, baseline: lq, paper: "up to 95 % (task 1)"}
+margins:
+  # The linear margins of every design are computed by default; these fly the nonlinear plant
+  # again with an extra input delay and an input gain until it diverges (scenario/time_margins.h).
+  time_domain: {max_delay: 0.1}
 controllers:
   adaptive:
     design: &bezout_hover

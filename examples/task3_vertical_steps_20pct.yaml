@@ -58,6 +58,10 @@ scenario:
        output: w, phase: after_stop, controller: adaptive, baseline: fixed_pp, paper: "fig. 9: adaptive better, learned"}
     - {text: "steady-state bias in w removed (after the stop)", metric: steady_state_error, output: w,
        phase: after_stop, controller: adaptive, baseline: fixed_pp, paper: "fig. 9"}
+margins:
+  # The linear margins of every design are computed by default; these fly the nonlinear plant
+  # again with an extra input delay and an input gain until it diverges (scenario/time_margins.h).
+  time_domain: {max_delay: 0.1}
 controllers:
   adaptive:
     design: &bezout_task3

@@ -74,6 +74,10 @@ scenario:
        controller: adaptive, baseline: fixed_pp, paper: "adaptive about 2 ft"}
     - {text: "displacement by the mass error after adaptation stopped (third cycle)", metric: position_error_self,
        phase: cycle 3, controller: adaptive, baseline: fixed_pp, paper: "learned values keep performing"}
+margins:
+  # The linear margins of every design are computed by default; these fly the nonlinear plant
+  # again with an extra input delay and an input gain until it diverges (scenario/time_margins.h).
+  time_domain: {max_delay: 0.1}
 controllers:
   adaptive:
     design: &bezout_task4
