@@ -83,12 +83,16 @@ CommandSet ReadCommands(const ConfigNode& commands, const SignalLayout& outputs)
       }
     }
     if (auto sine = entry.OptionalChild("sine")) {
-      Sinusoid s;
-      s.amplitude = scale * sine->Get<double>("amplitude");
-      s.period_s = sine->GetInRange("period_s", 1e-3, 1e6, "a period in seconds, > 0");
-      s.phase_rad = sine->Get<double>("phase_deg", 0.0) * std::numbers::pi / 180.0;
-      s.start_s = sine->GetInRange("start_s", 0.0, 0.0, 1e9, "a start time >= 0 s");
-      signal.sines.push_back(s);
+      // One sinusoid, or a list of them summed.
+      const std::vector<ConfigNode> terms = sine->IsSequence() ? sine->Elements() : std::vector<ConfigNode>{*sine};
+      for (const ConfigNode& term : terms) {
+        Sinusoid s;
+        s.amplitude = scale * term.Get<double>("amplitude");
+        s.period_s = term.GetInRange("period_s", 1e-3, 1e6, "a period in seconds, > 0");
+        s.phase_rad = term.Get<double>("phase_deg", 0.0) * std::numbers::pi / 180.0;
+        s.start_s = term.GetInRange("start_s", 0.0, 0.0, 1e9, "a start time >= 0 s");
+        signal.sines.push_back(s);
+      }
     }
     std::sort(signal.steps.begin(), signal.steps.end());
     std::sort(signal.ramps.begin(), signal.ramps.end(),

@@ -8,6 +8,7 @@
 //   commands:
 //     u: {unit: ft/s, initial: 28, steps: [[60, 40], [120, 28]]}     # [time_s, new value]
 //     w: {unit: ft/s, sine: {amplitude: 5, period_s: 60, phase_deg: 90}}
+//     y: {sine: [{amplitude: 1, period_s: 6.28}, {amplitude: 0.5, period_s: 2.09}]}   # a sum
 //     psi_dot: {unit: deg/s, initial: 2.5, ramps: [[30, 40, 5]]}     # [t0_s, t1_s, value at t1]
 
 #include <string>

@@ -47,5 +47,17 @@ TEST(CommandSetTest, ReadsUnitsAndRejectsUnknownOutputs) {
   EXPECT_THROW(ReadCommands(unit.Child("commands"), outputs), InputError);
 }
 
+TEST(CommandSetTest, ASineListIsTheSumOfItsTerms) {
+  const SignalLayout outputs({{"y", "1", ""}});
+  const ConfigNode root = ConfigNode::Parse(
+      "commands:\n  y: {sine: [{amplitude: 1, period_s: 4}, {amplitude: 0.5, period_s: 2, phase_deg: 90}]}\n", "s.yaml");
+  const CommandSet set = ReadCommands(root.Child("commands"), outputs);
+  Eigen::VectorXd r(1);
+  set.Evaluate(1.0, &r);  // sin(pi/2) + 0.5 sin(pi + pi/2)
+  EXPECT_NEAR(r[0], 1.0 - 0.5, 1e-12);
+  const ConfigNode bad = ConfigNode::Parse("commands:\n  y: {sine: [{amplitude: 1}]}\n", "b.yaml");
+  EXPECT_THROW(ReadCommands(bad.Child("commands"), outputs), InputError);  // a term without its period
+}
+
 }  // namespace
 }  // namespace heliadapt::sim
