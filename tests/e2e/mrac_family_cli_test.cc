@@ -88,6 +88,20 @@ TEST(MracFamilyCli, VsMracSlidesAndChattersWithTheParasiticPole) {
   fs::remove_all(parasitic_out);
 }
 
+// Seed 002 9.4.1: the resonant actuator the design does not know; SSC's averaging filter
+// alleviates the relay's chattering, with the test-local loop's figures (tests/adapt:
+// e rms 0.1157 relay, 0.0197 SSC over [5, 10] s).
+TEST(MracFamilyCli, SmoothSlidingAlleviatesTheResonantActuatorsChattering) {
+  const std::string out = MakeTempDir("e2e_ssc");
+  const auto report = Compare("smooth_sliding_resonant_actuator.yaml", out);
+  auto settled = [&](const char* name) {
+    return report["controllers"][name]["phases"][0]["metrics"]["y"]["rms_model_error"].get<double>();
+  };
+  EXPECT_NEAR(settled("vs_mrac"), 0.1157, 0.002);
+  EXPECT_NEAR(settled("ssc"), 0.0197, 0.0005);
+  fs::remove_all(out);
+}
+
 // Seed 003 7.3: B-MRAC's parameters stay inside the projection sphere M_theta = 3 at every
 // gamma; the relay limit (UVC) tracks its reference model best; a larger gamma tracks better in
 // the slow channel x2.
