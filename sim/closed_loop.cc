@@ -1,5 +1,6 @@
 #include "sim/closed_loop.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -37,6 +38,13 @@ std::string SimulationResult::BriefReport() const {
       << (wall_time_s > 0 ? sim_time_s / wall_time_s : 0.0) << "x real time), " << plant_steps << " plant steps";
   if (diverged) out << "; DIVERGED at t = " << divergence_time_s << " s: " << divergence_reason;
   return out.str();
+}
+
+double InputUsage::peak_excess() const {
+  if (samples == 0) return 0.0;
+  const double range = std::isfinite(upper_limit - lower_limit) && upper_limit > lower_limit ? upper_limit - lower_limit : 1.0;
+  const double over = std::max({0.0, max_demand - upper_limit, lower_limit - min_demand});
+  return std::isfinite(over) ? over / range : 0.0;
 }
 
 namespace {
@@ -187,6 +195,29 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
     for (const int state : options.trace_states) row[c++] = x[state];
   };
 
+  result.input_usage.resize(m);
+  for (int i = 0; i < m; ++i) {
+    InputUsage& usage = result.input_usage[i];
+    usage.name = plant.inputs()[i].name;
+    usage.lower_limit = u_low[i];
+    usage.upper_limit = u_high[i];
+  }
+  Eigen::VectorXd u_previous = u;
+  auto account = [&](const Eigen::VectorXd& demand) {
+    for (int i = 0; i < m; ++i) {
+      InputUsage& usage = result.input_usage[i];
+      usage.min_demand = std::min(usage.min_demand, demand[i]);
+      usage.max_demand = std::max(usage.max_demand, demand[i]);
+      if (demand[i] < usage.lower_limit || demand[i] > usage.upper_limit) ++usage.samples_beyond;
+      if (usage.samples > 0) {
+        const double rate = (demand[i] - u_previous[i]) / dt_control;
+        usage.rate_sum_squares += rate * rate;
+      }
+      ++usage.samples;
+    }
+    u_previous = demand;
+  };
+
   long step = 0;
   for (; step < total_steps; ++step) {
     const double t = step * options.plant_step_s;
@@ -201,6 +232,7 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
       commands.Evaluate(t, &command);
       controller.Update(t, dt_control, y, command, &u);
       u_commanded = u;
+      account(u_commanded);
       if (options.saturate_inputs) u = u.cwiseMax(u_low).cwiseMin(u_high);
       controller.ObserveAppliedInput(u_commanded, u);
     }

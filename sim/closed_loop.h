@@ -5,6 +5,7 @@
 // divergence (non-finite or out-of-bounds states, ground contact) stops the run with the time
 // and state instead of producing NaN traces.
 
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
@@ -57,6 +58,23 @@ struct SimulationOptions {
 /// What the controller receives: the plant's outputs, or its whole state.
 const SignalLayout& MeasuredLayout(const model::Plant& plant, const SimulationOptions& options);
 
+/// How one plant input was used over a run, from the controller's demands (before the
+/// simulator's saturation, so a demand beyond the limits shows even when saturate_inputs is off).
+struct InputUsage {
+  std::string name;
+  double lower_limit = -std::numeric_limits<double>::infinity();  ///< the plant's input bounds
+  double upper_limit = std::numeric_limits<double>::infinity();
+  double min_demand = std::numeric_limits<double>::infinity();
+  double max_demand = -std::numeric_limits<double>::infinity();
+  long samples = 0;          ///< controller samples
+  long samples_beyond = 0;   ///< samples whose demand was outside [lower_limit, upper_limit]
+  double rate_sum_squares = 0.0;  ///< of (u_k - u_{k-1}) / controller period, unit/s
+  double fraction_beyond() const { return samples ? static_cast<double>(samples_beyond) / samples : 0.0; }
+  double rms_rate() const { return samples > 1 ? std::sqrt(rate_sum_squares / (samples - 1)) : 0.0; }
+  /// The largest demand beyond a limit as a fraction of the range (0: within the limits).
+  double peak_excess() const;
+};
+
 struct SimulationResult {
   bool diverged = false;
   double divergence_time_s = 0.0;
@@ -68,6 +86,7 @@ struct SimulationResult {
   /// when it reports them) and NAME_ref (its reference model); the inputs; d_hat_i; theta_norm;
   /// adapting; the states of options.trace_states.
   TraceTable trace;
+  std::vector<InputUsage> input_usage;  ///< one per plant input, in the plant's order
   double sim_time_s = 0.0;           ///< simulated time reached
   double wall_time_s = 0.0;
   long plant_steps = 0;
