@@ -55,4 +55,14 @@ design::MarginAnalysis AddMargins(const linearize::LinearModel& model, design::D
   return margins;
 }
 
+std::string DemandsBeyondLimits(const sim::SimulationResult& result) {
+  std::string text;
+  for (const sim::InputUsage& u : result.input_usage) {
+    if (u.samples_beyond == 0) continue;
+    text += (text.empty() ? "" : ", ") + u.name + " " + Fixed(100.0 * u.fraction_beyond(), 1) + " % of the time (peak " +
+            Fixed(100.0 * u.peak_excess(), 0) + " % of its range beyond)";
+  }
+  return text;
+}
+
 }  // namespace heliadapt::scenario

@@ -9,6 +9,7 @@
 #include "design/design.h"
 #include "design/margins.h"
 #include "heli_model/plant.h"
+#include "sim/closed_loop.h"
 
 namespace heliadapt::scenario {
 
@@ -32,6 +33,10 @@ std::string ReadOutputFileName(const ConfigNode& node, const std::string& key, c
 /// finds unstable is reported there (its termination), not thrown. Returns the analysis.
 design::MarginAnalysis AddMargins(const linearize::LinearModel& model, design::DesignKind kind, const design::MarginOptions& options,
                 design::PointDesign* d);
+
+/// "U_rcyc 12 % of the time (peak 30 % of its range beyond), ..." for every input whose demand
+/// left the plant's limits during `result`; empty when none did.
+std::string DemandsBeyondLimits(const sim::SimulationResult& result);
 
 /// `value` with `digits` decimals.
 std::string Fixed(double value, int digits);

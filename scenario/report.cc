@@ -51,6 +51,14 @@ void FlightJson(const ControllerFigures& c, const model::Plant& plant, const std
                        {"state", VectorToJson(r.divergence_state)}, {"state_names", plant.states().Names()}};
   }
   e["sim_time_s"] = r.sim_time_s;
+  nlohmann::json usage = nlohmann::json::object();
+  for (const sim::InputUsage& u : r.input_usage) {
+    usage[u.name] = {{"min_demand", Number(u.min_demand)},       {"max_demand", Number(u.max_demand)},
+                     {"lower_limit", Number(u.lower_limit)},     {"upper_limit", Number(u.upper_limit)},
+                     {"fraction_beyond_limits", u.fraction_beyond()}, {"peak_excess_of_range", u.peak_excess()},
+                     {"rms_rate_per_s", u.rms_rate()}};
+  }
+  e["input_usage"] = usage;
   e["wall_time_s"] = r.wall_time_s;
   e["real_time_factor"] = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   e["num_parameters"] = flight.num_parameters;
@@ -251,6 +259,9 @@ std::string SummaryText(const Verdict& verdict, const WrittenReports& written, c
       summary << c.name << ": DESIGN FAILED (" << c.design->failure << ") " << c.design->message << "\n";
     } else if (c.flight) {
       summary << c.name << ": " << c.flight->result.BriefReport() << "\n";
+      if (const std::string beyond = DemandsBeyondLimits(c.flight->result); !beyond.empty()) {
+        summary << c.name << ": DEMAND BEYOND THE INPUT LIMITS: " << beyond << "\n";
+      }
     }
   }
   summary << "wrote " << (out_dir / written.report_markdown).string() << ", " << written.plots.size()

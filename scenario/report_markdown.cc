@@ -147,6 +147,35 @@ void EffortTable(const Verdict& verdict, std::ostringstream& md) {
   if (rows) md << "## Control effort per input (RMS deviation from its mean, whole run)\n\n" << table.ToString() << "\n";
 }
 
+// Per controller and input: the demand's range against the plant's limits, how often it left
+// them, by how much, and how fast it moved.
+void ActuatorTable(const Verdict& verdict, std::ostringstream& md) {
+  const bool saturating = verdict.config->scenario->options.saturate_inputs;
+  sim::MarkdownTable table({"controller", "input", "demand min", "demand max", "limits", "beyond limits [% of time]",
+                            "peak beyond [% of range]", "rms rate [1/s]"});
+  std::vector<std::string> flagged;
+  for (const ControllerFigures& c : verdict.controllers) {
+    if (!c.flight) continue;
+    for (const sim::InputUsage& u : c.flight->result.input_usage) {
+      const bool bounded = std::isfinite(u.lower_limit) || std::isfinite(u.upper_limit);
+      table.AddRow({c.name, u.name, sim::FormatSignificant(u.min_demand, 3), sim::FormatSignificant(u.max_demand, 3),
+                    bounded ? "[" + sim::FormatSignificant(u.lower_limit, 3) + ", " + sim::FormatSignificant(u.upper_limit, 3) + "]"
+                            : "none",
+                    sim::FormatSignificant(100.0 * u.fraction_beyond(), 3), sim::FormatSignificant(100.0 * u.peak_excess(), 3),
+                    sim::FormatSignificant(u.rms_rate(), 3)});
+    }
+    if (const std::string beyond = DemandsBeyondLimits(c.flight->result); !beyond.empty()) {
+      flagged.push_back("**`" + c.name + "` demands beyond the input limits**: " + beyond + ".");
+    }
+  }
+  md << "## Actuator use (the controllers' demands, before saturation)\n\n";
+  md << (saturating ? "The simulator saturates the inputs at the plant's limits.\n\n"
+                    : "**Input saturation is off in this scenario** (`simulation.saturate_inputs: false`): demands "
+                      "beyond the limits reach the plant.\n\n");
+  for (const std::string& line : flagged) md << line << "\n\n";
+  md << table.ToString() << "\n";
+}
+
 void PositionTables(const Verdict& verdict, std::ostringstream& md) {
   const ScenarioSpec& spec = *verdict.config->scenario;
   auto position_table = [&](bool self, const std::string& title) {
@@ -204,6 +233,14 @@ void TimeMarginsTable(const Verdict& verdict, std::ostringstream& md) {
   md << table.ToString() << "\n";
 }
 
+// A controller's name, marked when its demand left the input limits (a claim it wins that way
+// is not one a vehicle would show).
+std::string BeyondMark(const Verdict& verdict, const std::string& name) {
+  const ControllerFigures* c = verdict.Find(name);
+  const bool beyond = c && c->flight && !DemandsBeyondLimits(c->flight->result).empty();
+  return beyond ? name + " (demand beyond limits)" : name;
+}
+
 std::string VerdictText(ClaimVerdict verdict) {
   switch (verdict) {
     case ClaimVerdict::kHolds: return "holds";
@@ -230,7 +267,8 @@ void ClaimsTable(const Verdict& verdict, std::ostringstream& md) {
     table.AddRow({c.text,
                   std::string(ClaimMetricName(c.metric)) + (c.output.empty() ? "" : " of " + c.output) +
                       (unit.empty() || unit == "1" ? "" : " [" + unit + "]") + (c.phase.empty() ? "" : ", " + c.phase),
-                  c.controller, c.baseline, sim::FormatSignificant(check.controller_value.value_or(kNaN) / factor, 3),
+                  BeyondMark(verdict, c.controller), BeyondMark(verdict, c.baseline),
+                  sim::FormatSignificant(check.controller_value.value_or(kNaN) / factor, 3),
                   sim::FormatSignificant(check.baseline_value.value_or(kNaN) / factor, 3),
                   sim::FormatSignificant(check.reduction ? 100.0 * *check.reduction : kNaN, 3),
                   VerdictText(check.verdict()), c.paper});
@@ -304,6 +342,7 @@ std::string ReportMarkdown(const Verdict& verdict, const WrittenReports& written
        << WinnersTable(verdict) << "\n";
   }
   EffortTable(verdict, md);
+  ActuatorTable(verdict, md);
   PositionTables(verdict, md);
   AltitudeTable(verdict, md);
   TimeMarginsTable(verdict, md);

@@ -330,6 +330,18 @@ TEST(ScenarioCli, Task3SensorNoiseIsAmplifiedByTheServoLead) {
   EXPECT_LT(adaptive["phases"][1]["metrics"]["w"]["steady_state_error"].get<double>(),
             0.2 * fixed["phases"][1]["metrics"]["w"]["steady_state_error"].get<double>());
   EXPECT_GT(adaptive["control_effort"].get<double>(), 10 * 0.017);
+  // The actuator report says what "ok" hid: the roll cyclic demand swings to +-1.2 rad against
+  // +-0.15 rad, beyond the limits 60 % of the time (measured 59.7 %), with saturation off, and
+  // the summary and report flag it.
+  const auto& roll = adaptive["input_usage"]["U_rcyc"];
+  EXPECT_GT(roll["fraction_beyond_limits"].get<double>(), 0.4) << roll.dump();
+  EXPECT_GT(roll["max_demand"].get<double>(), 0.9);
+  EXPECT_DOUBLE_EQ(roll["upper_limit"].get<double>(), 0.15);
+  EXPECT_EQ(adaptive["input_usage"]["U_ped"]["fraction_beyond_limits"].get<double>(), 0.0);
+  EXPECT_NE(r.out.find("adaptive: DEMAND BEYOND THE INPUT LIMITS: U_rcyc"), std::string::npos) << r.out;
+  const std::string md = ReadText(out + "/report.md");
+  EXPECT_NE(md.find("**Input saturation is off in this scenario**"), std::string::npos);
+  EXPECT_NE(md.find("**`adaptive` demands beyond the input limits**"), std::string::npos);
   // Noise on a signal the controllers do not measure is bad input naming what they do measure.
   std::string config = ReadText(SourcePath("examples/task3_vertical_steps_20pct_noise.yaml"));
   config.replace(config.find("p: 0.003"), 8, "phi: 0.001");
