@@ -304,7 +304,9 @@ class MracFamilyType final : public ControllerType {
 
   std::unique_ptr<adapt::Controller> MakeLaw(const ChannelSpec& channel, const linearize::LinearModel& model,
                                              const DesignContext& context) const {
-    const adapt::PlantInterface plant = adapt::PlantInterface::Of(*context.design_plant, context.operating().u0);
+    // What Update() receives is what the simulated plant measures (its outputs, or every state
+    // with simulation.measure: states), not necessarily the design plant's outputs.
+    const adapt::PlantInterface plant{context.measured, context.design_plant->inputs(), context.operating().u0};
     return AtLocation(channel.where, [&]() -> std::unique_ptr<adapt::Controller> {
       switch (law_) {
         case FamilyLaw::kMrac:
