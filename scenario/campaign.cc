@@ -222,8 +222,9 @@ Eigen::VectorXd DrawInitialState(const Scenario& scenario, const Draw& draw) {
   return x0;
 }
 
-// The figures kept of one draw: bounded or not, and every commanded output's rms, max and
-// steady-state error over the whole run and each phase.
+// The figures kept of one draw: bounded or not, every commanded output's rms, max and
+// steady-state error over the whole run and each phase, and how often each limited input's
+// demand left its limits.
 SampleResult Outcomes(const Flown& flown, const ScenarioConfig& config, const Draw& draw) {
   SampleResult result;
   result.draw = draw;
@@ -247,6 +248,13 @@ SampleResult Outcomes(const Flown& flown, const ScenarioConfig& config, const Dr
       };
       add(c.whole, "");
       for (const WindowFigures& p : c.phases) add(p, "@" + p.window.name);
+      // Actuator use: the fraction of the controller samples whose demand left the limits, per
+      // limited input (sim::InputUsage).
+      for (const sim::InputUsage& u : r.input_usage) {
+        if (std::isfinite(u.lower_limit) || std::isfinite(u.upper_limit)) {
+          outcome.metrics.emplace_back(u.name + ".beyond_limits", u.fraction_beyond());
+        }
+      }
     }
     result.outcomes.push_back(std::move(outcome));
   }

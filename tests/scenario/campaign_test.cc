@@ -1,5 +1,6 @@
 // Campaigns: draws that depend on (seed, index) alone, results that do not depend on threads,
 // shards or order, merges that name missing and duplicate samples, exact binomial intervals.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -124,6 +125,19 @@ TEST(CampaignTest, ResultsDoNotDependOnThreadsOrShards) {
   one.threads = 1;
   const std::vector<SampleResult> serial = RunCampaign(f.prepared, f.designs, *f.config.campaign, one);
   ASSERT_EQ(serial.size(), 12u);  // 6 samples at 2 scales
+  // Each draw keeps its actuator use: the fraction of the time each limited input's demand
+  // left its limits (every helicopter input is limited).
+  for (const SampleResult& r : serial) {
+    for (const Outcome& o : r.outcomes) {
+      for (const char* input : {"U_rcyc", "U_pcyc", "U_ped", "U_col", "U_thr"}) {
+        const auto found = std::find_if(o.metrics.begin(), o.metrics.end(),
+                                        [&](const auto& m) { return m.first == std::string(input) + ".beyond_limits"; });
+        ASSERT_NE(found, o.metrics.end()) << input;
+        EXPECT_GE(found->second, 0.0);
+        EXPECT_LE(found->second, 1.0);
+      }
+    }
+  }
   CampaignOptions two = one;
   two.threads = 2;
   ExpectSameResults(serial, RunCampaign(f.prepared, f.designs, *f.config.campaign, two));
