@@ -54,6 +54,88 @@ struct Limits {
   int z = -1;
 };
 
+// The states the divergence checks watch, by name: speeds u, v, w; rates p, q, r; altitude z.
+Limits LimitsOf(const model::Plant& plant) {
+  Limits limits;
+  for (const char* name : {"u", "v", "w"}) {
+    if (plant.states().Find(name) >= 0) limits.speed.push_back(plant.states().Find(name));
+  }
+  for (const char* name : {"p", "q", "r"}) {
+    if (plant.states().Find(name) >= 0) limits.rate.push_back(plant.states().Find(name));
+  }
+  limits.z = plant.states().Find("z");
+  return limits;
+}
+
+// Accumulates each input's InputUsage from the controller's demands (no allocation per sample).
+class UsageRecorder {
+ public:
+  UsageRecorder(const model::Plant& plant, const Eigen::VectorXd& low, const Eigen::VectorXd& high, double period_s,
+                std::vector<InputUsage>* usage)
+      : usage_(usage), previous_(plant.NominalInput()), period_s_(period_s) {
+    usage->resize(plant.num_inputs());
+    for (int i = 0; i < plant.num_inputs(); ++i) {
+      (*usage)[i].name = plant.inputs()[i].name;
+      (*usage)[i].lower_limit = low[i];
+      (*usage)[i].upper_limit = high[i];
+    }
+  }
+  void Add(const Eigen::VectorXd& demand) {
+    for (Eigen::Index i = 0; i < demand.size(); ++i) {
+      InputUsage& u = (*usage_)[static_cast<std::size_t>(i)];
+      u.min_demand = std::min(u.min_demand, demand[i]);
+      u.max_demand = std::max(u.max_demand, demand[i]);
+      if (demand[i] < u.lower_limit || demand[i] > u.upper_limit) ++u.samples_beyond;
+      if (u.samples > 0) {
+        const double rate = (demand[i] - previous_[i]) / period_s_;
+        u.rate_sum_squares += rate * rate;
+      }
+      ++u.samples;
+    }
+    previous_ = demand;
+  }
+
+ private:
+  std::vector<InputUsage>* usage_;
+  Eigen::VectorXd previous_;
+  double period_s_;
+};
+
+// The input perturbation of SimulationOptions (input_gain about input_gain_about, then
+// input_delay_s as a ring of the last delay steps' inputs, allocated once).
+class InputPerturbation {
+ public:
+  InputPerturbation(const SimulationOptions& options, const Eigen::VectorXd& u)
+      : options_(options),
+        delay_steps_(std::lround(options.input_delay_s / options.plant_step_s)),
+        perturbed_(delay_steps_ > 0 || options.input_gain != 1.0),
+        delay_line_(u.size(), std::max(1L, delay_steps_)),
+        u_plant_(u) {}
+  /// What the plant receives at this step when the controller's (saturated) demand is u.
+  const Eigen::VectorXd& Apply(const Eigen::VectorXd& u) {
+    if (!perturbed_) return u;
+    u_plant_ = u;
+    if (options_.input_gain != 1.0) {
+      u_plant_ = options_.input_gain_about + options_.input_gain * (u - options_.input_gain_about);
+    }
+    if (delay_steps_ > 0) {
+      if (!filled_) delay_line_.colwise() = u_plant_, filled_ = true;
+      delay_line_.col(head_).swap(u_plant_);  // u_plant_ becomes the input of delay_steps_ ago
+      head_ = (head_ + 1) % delay_steps_;
+    }
+    return u_plant_;
+  }
+
+ private:
+  const SimulationOptions& options_;
+  const long delay_steps_;
+  const bool perturbed_;
+  Eigen::MatrixXd delay_line_;
+  Eigen::VectorXd u_plant_;
+  long head_ = 0;
+  bool filled_ = false;
+};
+
 std::string CheckState(const Eigen::VectorXd& x, const model::Plant& plant, const Limits& limits,
                        const SimulationOptions& options) {
   for (int i = 0; i < x.size(); ++i) {
@@ -85,14 +167,7 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
                   "one command per commanded output");
   const auto wall_start = std::chrono::steady_clock::now();
 
-  Limits limits;
-  for (const char* name : {"u", "v", "w"}) {
-    if (plant.states().Find(name) >= 0) limits.speed.push_back(plant.states().Find(name));
-  }
-  for (const char* name : {"p", "q", "r"}) {
-    if (plant.states().Find(name) >= 0) limits.rate.push_back(plant.states().Find(name));
-  }
-  limits.z = plant.states().Find("z");
+  const Limits limits = LimitsOf(plant);
 
   const int m = plant.num_inputs(), p = static_cast<int>(MeasuredLayout(plant, options).size());
   const int num_outputs = plant.num_outputs();
@@ -149,13 +224,7 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
 
   Eigen::VectorXd x = x_initial, y(p), command(commands.size()), u = plant.NominalInput(), u_commanded = u;
   HELIADAPT_CHECK(options.input_gain == 1.0 || options.input_gain_about.size() == m, "input_gain_about size");
-  // The input perturbation: a ring of the last `delay_steps` plant inputs (allocated once).
-  const long delay_steps = std::lround(options.input_delay_s / options.plant_step_s);
-  const bool perturbed = delay_steps > 0 || options.input_gain != 1.0;
-  Eigen::MatrixXd delay_line(m, std::max(1L, delay_steps));
-  Eigen::VectorXd u_plant = u;
-  long delay_head = 0;
-  bool delay_filled = false;
+  InputPerturbation perturbation(options, u);
   Rk4Integrator integrator(plant);
   controller.SetInputLimits(u_low, u_high);
   controller.Reset();
@@ -195,28 +264,7 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
     for (const int state : options.trace_states) row[c++] = x[state];
   };
 
-  result.input_usage.resize(m);
-  for (int i = 0; i < m; ++i) {
-    InputUsage& usage = result.input_usage[i];
-    usage.name = plant.inputs()[i].name;
-    usage.lower_limit = u_low[i];
-    usage.upper_limit = u_high[i];
-  }
-  Eigen::VectorXd u_previous = u;
-  auto account = [&](const Eigen::VectorXd& demand) {
-    for (int i = 0; i < m; ++i) {
-      InputUsage& usage = result.input_usage[i];
-      usage.min_demand = std::min(usage.min_demand, demand[i]);
-      usage.max_demand = std::max(usage.max_demand, demand[i]);
-      if (demand[i] < usage.lower_limit || demand[i] > usage.upper_limit) ++usage.samples_beyond;
-      if (usage.samples > 0) {
-        const double rate = (demand[i] - u_previous[i]) / dt_control;
-        usage.rate_sum_squares += rate * rate;
-      }
-      ++usage.samples;
-    }
-    u_previous = demand;
-  };
+  UsageRecorder usage(plant, u_low, u_high, dt_control, &result.input_usage);
 
   long step = 0;
   for (; step < total_steps; ++step) {
@@ -232,7 +280,7 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
       commands.Evaluate(t, &command);
       controller.Update(t, dt_control, y, command, &u);
       u_commanded = u;
-      account(u_commanded);
+      usage.Add(u_commanded);
       if (options.saturate_inputs) u = u.cwiseMax(u_low).cwiseMin(u_high);
       controller.ObserveAppliedInput(u_commanded, u);
     }
@@ -240,18 +288,7 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
       record(t);
       if (options.progress) options.progress(t);
     }
-    if (perturbed) {
-      u_plant = u;
-      if (options.input_gain != 1.0) {
-        u_plant = options.input_gain_about + options.input_gain * (u - options.input_gain_about);
-      }
-      if (delay_steps > 0) {
-        if (!delay_filled) delay_line.colwise() = u_plant, delay_filled = true;
-        delay_line.col(delay_head).swap(u_plant);  // u_plant becomes the input of delay_steps ago
-        delay_head = (delay_head + 1) % delay_steps;
-      }
-    }
-    integrator.Step(options.plant_step_s, perturbed ? u_plant : u, &x);
+    integrator.Step(options.plant_step_s, perturbation.Apply(u), &x);
     const std::string problem = CheckState(x, plant, limits, options);
     if (!problem.empty()) {
       result.diverged = true;
