@@ -7,15 +7,15 @@
 // checkpointed atomically while it runs, so --resume continues a killed shard; a campaign of
 // one shard also writes the report (campaign.json, report.md, plots), `merge` writes it from
 // the shards of several folders after checking every sample is there exactly once.
-#include <unistd.h>
-
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
 #include "core/atomic_file.h"
+#include "core/progress.h"
 #include "scenario/campaign.h"
 #include "scenario/campaign_report.h"
 #include "scenario/config.h"
@@ -99,13 +99,15 @@ std::string RunCampaignCommand(const CampaignArguments& arguments, const Command
     options.done = std::move(done);
   }
   std::filesystem::create_directories(shard_path.parent_path());
-  const bool terminal = ::isatty(2) == 1;
+  // Samples per second and the ETA on a terminal (core/progress.h), counted from this run's start.
+  std::optional<Progress> progress;
   options.on_progress = [&](const std::vector<scenario::SampleResult>& results, long total) {
     WriteFileAtomically(shard_path, scenario::ShardJson(header, results, *config.sim_plant).dump());
-    if (terminal) std::cerr << "\rcampaign: " << results.size() << " / " << total << " samples" << std::flush;
+    if (!progress) progress.emplace("campaign", static_cast<double>(total), "samples");
+    progress->Update(static_cast<double>(results.size()));
   };
   const std::vector<scenario::SampleResult> results = scenario::RunCampaign(prepared, designs, *config.campaign, options);
-  if (terminal) std::cerr << "\n";
+  progress.reset();
   report["shard_file"] = shard_path.string();
   if (options.shards > 1) {
     return "shard " + arguments.shard + ": " + std::to_string(results.size()) + " samples in " + shard_path.string() +

@@ -1,5 +1,6 @@
 #pragma once
-// Progress of long work on a terminal: "LABEL: 40 / 120 s (33 %), 410x real time, ETA 0.2 s",
+// Progress of long work on a terminal: "LABEL: 40 / 120 s (33 %), 410x real time, ETA 0.2 s"
+// (for another unit: "campaign: 200 / 2000 samples (10 %), 11.7 samples/s, ETA 154 s"),
 // rewritten in place on standard error at most ten times a second, and only once the work has
 // run for a second (short commands stay quiet). Silent when standard error is not a terminal,
 // so logs and CI output stay clean.
