@@ -140,6 +140,38 @@ sim::PlotSpec ErrorPlot(const Verdict& verdict, const std::string& output, const
   return plot;
 }
 
+// One controller's demands on every limited input, as a fraction of the way from the middle of
+// its limits to a limit (+-1 at the limits, drawn dotted), so inputs of different units share
+// one axis and a demand beyond a limit shows at once. Empty when no input is limited.
+sim::PlotSpec InputPlot(const ControllerFigures& c, const model::Plant& plant, double adaptation_stop_s) {
+  sim::PlotSpec plot;
+  plot.title = c.name + ": input demands, fraction of the way to the limit (+-1: at the limits)";
+  plot.x_label = "t [s]";
+  plot.y_label = "(U - middle) / half range [1]";
+  const sim::TraceTable& trace = c.flight->result.trace;
+  const Eigen::VectorXd low = plant.InputLowerBounds(), high = plant.InputUpperBounds();
+  for (int i = 0; i < plant.num_inputs(); ++i) {
+    const int column = trace.Find(plant.inputs()[i].name);
+    if (column < 0 || !std::isfinite(low[i]) || !std::isfinite(high[i]) || !(high[i] > low[i])) continue;
+    const double middle = 0.5 * (low[i] + high[i]), half = 0.5 * (high[i] - low[i]);
+    sim::PlotSeries series;
+    series.label = plant.inputs()[i].name;
+    series.style = "solid";
+    for (std::size_t r = 0; r < trace.num_rows(); ++r) {
+      series.x.push_back(trace.at(r, 0));
+      series.y.push_back((trace.at(r, column) - middle) / half);
+    }
+    plot.series.push_back(std::move(series));
+  }
+  if (plot.series.empty() || trace.num_rows() == 0) return {};
+  const double t0 = trace.at(0, 0), t1 = trace.at(trace.num_rows() - 1, 0);
+  for (const double level : {1.0, -1.0}) {
+    plot.series.push_back({level > 0 ? "upper limit" : "lower limit", {t0, t1}, {level, level}, "dotted", "#000000"});
+  }
+  if (std::isfinite(adaptation_stop_s)) plot.markers.push_back({adaptation_stop_s, "adaptation stopped"});
+  return plot;
+}
+
 std::vector<std::filesystem::path> WritePlots(const Verdict& verdict, const std::filesystem::path& dir) {
   const ScenarioSpec& spec = *verdict.config->scenario;
   std::filesystem::create_directories(dir / "plots");
@@ -167,6 +199,14 @@ std::vector<std::filesystem::path> WritePlots(const Verdict& verdict, const std:
     const std::filesystem::path error_path = std::filesystem::path("plots") / (name + "_error.svg");
     sim::WriteSvg(dir / error_path, ErrorPlot(verdict, name, options));
     files.push_back(error_path);
+  }
+  for (const ControllerFigures& c : verdict.controllers) {
+    if (!c.flight) continue;
+    const sim::PlotSpec plot = InputPlot(c, *verdict.config->sim_plant, stop);
+    if (plot.series.empty()) continue;
+    const std::filesystem::path path = std::filesystem::path("plots") / ("inputs_" + c.name + ".svg");
+    sim::WriteSvg(dir / path, plot);
+    files.push_back(path);
   }
   for (const PlotRequest& request : spec.plots) {
     const sim::PlotSpec plot = RequestedPlot(verdict, request);

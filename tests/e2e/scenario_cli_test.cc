@@ -342,6 +342,13 @@ TEST(ScenarioCli, Task3SensorNoiseIsAmplifiedByTheServoLead) {
   const std::string md = ReadText(out + "/report.md");
   EXPECT_NE(md.find("**Input saturation is off in this scenario**"), std::string::npos);
   EXPECT_NE(md.find("**`adaptive` demands beyond the input limits**"), std::string::npos);
+  // An input plot per controller by default, the demands against their limits.
+  for (const char* name : {"adaptive", "fixed_pp"}) {
+    const std::string plot = out + "/plots/inputs_" + name + ".svg";
+    ASSERT_TRUE(fs::exists(plot)) << plot;
+    EXPECT_NE(ReadText(plot).find("upper limit"), std::string::npos);
+    EXPECT_NE(md.find(std::string("plots/inputs_") + name + ".svg"), std::string::npos);
+  }
   // Noise on a signal the controllers do not measure is bad input naming what they do measure.
   std::string config = ReadText(SourcePath("examples/task3_vertical_steps_20pct_noise.yaml"));
   config.replace(config.find("p: 0.003"), 8, "phi: 0.001");
