@@ -1,4 +1,4 @@
-// Campaign throughput on paper task 3 (examples/campaign_task3.yaml: the X-Cell 60 with servos,
+// Campaign throughput on paper task 3 (examples/campaign_task3_still_air.yaml: the X-Cell 60 with servos,
 // 1 kHz plant step and controller rate, 120 s per flight, the adaptive and the fixed pole
 // placement): samples per second of RunCampaign against flying the same scenario in a plain loop
 // (Scenario::FlyOn on the configuration's plant, no draws, no evaluation). The goal: the
@@ -40,7 +40,7 @@ struct Task3 {
 const Task3& Prepared() {
   auto make = [] {
     auto t = std::make_unique<Task3>();
-    const std::filesystem::path file = DataDirectories().front() / "examples/campaign_task3.yaml";
+    const std::filesystem::path file = DataDirectories().front() / "examples/campaign_task3_still_air.yaml";
     t->config = scenario::ReadScenarioConfig(ConfigNode::LoadFile(file));
     scenario::CampaignSpec spec;
     spec.noise_scale = scenario::RandomVariable{scenario::Distribution::kUniform, 0.9, 1.1, 0.0, 0.0};

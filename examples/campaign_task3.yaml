@@ -2,8 +2,12 @@
 # simulated plant at the nominal mass): the paper rests its claims on two mass cases (+2 %,
 # +20 %); this flies the adaptive and the fixed pole placement over draws of mass (+-20 %),
 # the three inertias (+-20 %, one shared draw), the servo bandwidth (log-uniform 0.8-1.25 x),
-# an input delay (0-5 ms), gyro-grade sensor noise scaled 0-2 x, and the climb-rate start
-# (normal, 0.3 m/s); at the paper's dispersion (scale 1) and twice it (scale 2).
+# an input delay (0-5 ms), gyro-grade sensor noise scaled 0-2 x, the climb-rate start
+# (normal, 0.3 m/s) and gusts of MIL-F-8785C's low-altitude spectra at 30 m above ground in
+# light turbulence (15 kt at 20 ft: sigma_u = sigma_v = 1.33 m/s, sigma_w = 0.77 m/s,
+# L_u = L_v = 153 m, L_w = 30 m) carried past the vehicle by a mean wind of 5 m/s, their
+# intensity scaled 0-2x per draw; at the paper's dispersion (scale 1) and twice it (scale 2).
+# examples/campaign_task3_still_air.yaml is the same campaign without the gusts.
 # Run: heliadapt campaign --config examples/campaign_task3.yaml --samples 200 --out out/campaign_task3
 #      heliadapt compare --config examples/campaign_task3.yaml --sample 7 --seed 1   (replays draw 7)
 model: {params: xcell60, servos: false}
@@ -36,12 +40,18 @@ simulation:
   trace_interval: 0.05
   # gyro-grade noise (examples/task3_vertical_steps_20pct_noise.yaml), scaled by each draw
   noise: {seed: 1, std: {p: 0.003, q: 0.003, r: 0.003, e1: 0.0005, e2: 0.0005, e3: 0.0005, u: 0.01, v: 0.01, w: 0.01}}
+  turbulence:                           # sim/dryden.h; gusts in body axes, seen by rotors, fuselage and tails
+    spectra: low_altitude               # MIL-F-8785C 3.7.3.2 (or explicit: sigma and scale_length per axis)
+    altitude: 30                        # m above ground
+    wind_speed_6m: 7.7                  # m/s at 6.1 m (20 ft): light turbulence
+    airspeed: 5                         # m/s: the mean wind carrying the field past the hovering vehicle
+    seed: 1                             # each campaign draw has its own, from (--seed, sample)
 scenario:
   name: campaign_task3
   description: >-
     Paper task 3 over the uncertainty the paper's +-20 % implies: mass and inertias, servo
-    bandwidth, input delay and sensor noise dispersed; each draw flies the adaptive and the
-    fixed pole placement (designed once, at the nominal model).
+    bandwidth, input delay, sensor noise and Dryden turbulence dispersed; each draw flies the
+    adaptive and the fixed pole placement (designed once, at the nominal model).
   duration: 120
   adaptation_stop: 80
   commands:
@@ -86,6 +96,7 @@ campaign:
     - {name: servo_omega_n, distribution: log_uniform, low: 0.8, high: 1.25}
   input_delay: {distribution: uniform, low: 0.0, high: 0.005}
   noise_scale: {distribution: uniform, low: 0.0, high: 2.0}
+  turbulence_scale: {distribution: uniform, low: 0.0, high: 2.0}   # x the sigmas above
   initial_state: {w: {distribution: normal, mean: 0.0, std: 0.3}}
   scales: [1.0, 2.0]
   worst: 5

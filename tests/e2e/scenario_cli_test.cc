@@ -363,7 +363,7 @@ TEST(ScenarioCli, Task3SensorNoiseIsAmplifiedByTheServoLead) {
 
 TEST(ScenarioCli, TurbulenceConfigurationErrorsAreBadInput) {
   const std::string out = MakeTempDir("e2e_turbulence_errors");
-  const std::string gusts = ReadText(SourcePath("examples/campaign_task3_gusts.yaml"));
+  const std::string gusts = ReadText(SourcePath("examples/campaign_task3.yaml"));
   auto run = [&](const std::string& name, const std::string& text) {
     const std::string path = out + "/" + name + ".yaml";
     WriteText(path, text);
