@@ -1,13 +1,16 @@
 #include "design/mat_export.h"
 
-#include <matio.h>
+#include <dlfcn.h>
 #include <unistd.h>
 
+#include <cstdlib>
+#include <deque>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "design/matio_plugin.h"
 
 namespace heliadapt::design {
 namespace {
@@ -21,45 +24,75 @@ std::string Names(const SignalLayout& layout) {
   return out;
 }
 
-class MatWriter {
- public:
-  explicit MatWriter(const std::string& path) : path_(path) {
-    mat_ = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
-    if (mat_ == nullptr) throw std::runtime_error("cannot create the MAT file " + path);
+// Where libheliadapt_matio.so may be, in order: $HELIADAPT_MATIO_PLUGIN, <prefix>/LIBDIR/heliadapt
+// beside an installed <prefix>/bin program, the build tree, the configured install prefix.
+std::vector<std::filesystem::path> PluginCandidates() {
+  std::vector<std::filesystem::path> candidates;
+  if (const char* given = std::getenv("HELIADAPT_MATIO_PLUGIN")) candidates.emplace_back(given);
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error && exe.parent_path().filename() == "bin") {
+    candidates.push_back(exe.parent_path().parent_path() / HELIADAPT_MATIO_PLUGIN_RELATIVE);
   }
-  ~MatWriter() {
-    if (mat_ != nullptr) Mat_Close(mat_);
-  }
-  MatWriter(const MatWriter&) = delete;
-  MatWriter& operator=(const MatWriter&) = delete;
+  candidates.emplace_back(HELIADAPT_MATIO_PLUGIN_BUILD);
+  candidates.emplace_back(HELIADAPT_MATIO_PLUGIN_INSTALL);
+  return candidates;
+}
 
+using WriteFunction = int (*)(const char*, const HeliadaptMatVariable*, size_t, char*, size_t);
+
+// The plugin's writer, loaded once per process and kept (it is never unloaded).
+WriteFunction LoadWriter() {
+  static const WriteFunction writer = [] {
+    std::string tried;
+    for (const auto& candidate : PluginCandidates()) {
+      std::error_code error;
+      if (!std::filesystem::is_regular_file(candidate, error)) {
+        tried += "\n  " + candidate.string() + " (absent)";
+        continue;
+      }
+      void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (handle == nullptr) {
+        tried += "\n  " + candidate.string() + " (" + ::dlerror() + ")";
+        continue;
+      }
+      if (void* symbol = ::dlsym(handle, HELIADAPT_MATIO_WRITE_SYMBOL)) return reinterpret_cast<WriteFunction>(symbol);
+      tried += "\n  " + candidate.string() + " (no " HELIADAPT_MATIO_WRITE_SYMBOL ")";
+    }
+    throw std::runtime_error("the MAT export needs libheliadapt_matio.so (built with heliadapt, needs libmatio); tried:" +
+                             tried);
+  }();
+  return writer;
+}
+
+// The variables of one MAT file, owning their data until written.
+class MatVariables {
+ public:
   void Matrix(const std::string& name, const Eigen::MatrixXd& values) {
-    // MATLAB is column-major like Eigen's default: the data go as they are.
-    const Eigen::MatrixXd copy = values;
-    size_t dims[2] = {static_cast<size_t>(copy.rows()), static_cast<size_t>(copy.cols())};
-    Write(Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, const_cast<double*>(copy.data()), 0), name);
+    names_.push_back(name);
+    matrices_.push_back(values);  // column-major like MATLAB: the data go as they are
+    const Eigen::MatrixXd& m = matrices_.back();
+    entries_.push_back({nullptr, static_cast<size_t>(m.rows()), static_cast<size_t>(m.cols()), m.data(), nullptr, 0});
   }
   void Text(const std::string& name, const std::string& text) {
-    size_t dims[2] = {1, text.size()};
-    Write(Mat_VarCreate(name.c_str(), MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(text.data()), 0), name);
+    names_.push_back(name);
+    texts_.push_back(text);
+    entries_.push_back({nullptr, 1, texts_.back().size(), nullptr, texts_.back().data(), texts_.back().size()});
   }
-  void Close() {
-    if (Mat_Close(mat_) != 0) {
-      mat_ = nullptr;
-      throw std::runtime_error("cannot finish the MAT file " + path_);
+  void WriteTo(const std::string& path) {
+    for (std::size_t i = 0; i < entries_.size(); ++i) entries_[i].name = names_[i].c_str();
+    char error[512] = {};
+    if (LoadWriter()(path.c_str(), entries_.data(), entries_.size(), error, sizeof error) != 0) {
+      throw std::runtime_error(error);
     }
-    mat_ = nullptr;
   }
 
  private:
-  void Write(matvar_t* var, const std::string& name) {
-    if (var == nullptr) throw std::runtime_error("cannot create MAT variable " + name);
-    const int status = Mat_VarWrite(mat_, var, MAT_COMPRESSION_NONE);
-    Mat_VarFree(var);
-    if (status != 0) throw std::runtime_error("cannot write MAT variable " + name + " to " + path_);
-  }
-  std::string path_;
-  mat_t* mat_ = nullptr;
+  // Deques: adding an element never moves the earlier ones the entries point into.
+  std::deque<std::string> names_;
+  std::deque<Eigen::MatrixXd> matrices_;
+  std::deque<std::string> texts_;
+  std::vector<HeliadaptMatVariable> entries_;
 };
 
 }  // namespace
@@ -69,7 +102,7 @@ void WriteGainFileMat(const std::filesystem::path& path, const GainFile& file) {
   const std::filesystem::path temporary =
       path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
   try {
-    MatWriter mat(temporary.string());
+    MatVariables mat;
     mat.Text("schema", kGainSchema);
     mat.Text("kind", file.kind);
     mat.Text("heliadapt_version", file.heliadapt_version);
@@ -97,7 +130,7 @@ void WriteGainFileMat(const std::filesystem::path& path, const GainFile& file) {
         }
       }
     }
-    mat.Close();
+    mat.WriteTo(temporary.string());
     std::filesystem::rename(temporary, path);
   } catch (...) {
     std::error_code ignored;

@@ -12,6 +12,8 @@
 // A gain schedule adds the point number to every per-point variable (K_1, K_2, ... for the
 // points 1..N, in order) and a row vector schedule_values with the scheduling variable.
 // The file is written to a temporary name in the same folder and renamed: whole or absent.
+// libmatio is reached through a plugin, libheliadapt_matio.so (design/matio_plugin.h), loaded on
+// the first export, so that programs that never export do not load matio and its HDF5 stack.
 
 #include <filesystem>
 
@@ -20,7 +22,8 @@
 namespace heliadapt::design {
 
 /// Writes `file` as a MAT 5 file at `path`. Throws std::runtime_error when it cannot be
-/// written.
+/// written or when the plugin cannot be found (the message lists where it was looked for;
+/// HELIADAPT_MATIO_PLUGIN names it explicitly).
 void WriteGainFileMat(const std::filesystem::path& path, const GainFile& file);
 
 }  // namespace heliadapt::design

@@ -1,4 +1,3 @@
-find_package(OpenSSL REQUIRED)  # libssl-dev: SHA-256 of parameter files
 heliadapt_add_module(heli_model
   SOURCES
     parameters.cc
@@ -7,5 +6,4 @@ heliadapt_add_module(heli_model
     quadrotor.cc
     linear_plant.cc
     amc_rov.cc
-  DEPENDS heliadapt::core Ceres::ceres
-  PRIVATE_DEPENDS OpenSSL::Crypto)
+  DEPENDS heliadapt::core Ceres::ceres)

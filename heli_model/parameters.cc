@@ -1,7 +1,5 @@
 #include "heli_model/parameters.h"
 
-#include <openssl/evp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -10,22 +8,6 @@
 #include "core/suggest.h"
 
 namespace heliadapt::model {
-
-// OpenSSL's EVP digest rather than a hand-written SHA-256: the hash identifies parameter
-// files in gain files, so it must be the standard one that `sha256sum` reproduces.
-std::string Sha256Hex(const std::string& bytes) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  const int ok = EVP_Digest(bytes.data(), bytes.size(), digest, &length, EVP_sha256(), nullptr);
-  HELIADAPT_CHECK(ok == 1, "EVP_Digest(sha256) failed");
-  static const char* hex = "0123456789abcdef";
-  std::string text;
-  for (unsigned int i = 0; i < length; ++i) {
-    text.push_back(hex[digest[i] >> 4]);
-    text.push_back(hex[digest[i] & 15]);
-  }
-  return text;
-}
 
 std::string ReadWholeFile(const std::filesystem::path& path) {
   return ReadInputFile(path, "parameter file");

@@ -23,6 +23,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config.h"
+#include "core/sha256.h"
 
 namespace heliadapt::model {
 
@@ -62,9 +63,6 @@ struct ParameterSource {
   std::vector<std::string> sources;     ///< per-parameter `source` text, table order
   std::vector<ParameterPerturbation> perturbations;  ///< applied after loading
 };
-
-/// SHA-256 of a byte string, lowercase hex (used for parameter-file hashes).
-std::string Sha256Hex(const std::string& bytes);
 
 /// Reads the whole file (a regular file of at most kMaxConfigBytes, core/input_file.h); throws
 /// InputError when it cannot be read.

@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/sha256.h"
 #include "heli_model/parameters.h"
 #include "scenario/config.h"
 #include "scenario/internal.h"
@@ -139,7 +140,7 @@ CampaignSummary Summarize(const std::vector<SampleResult>& results, const Campai
 
 CampaignHeader MakeCampaignHeader(const ScenarioConfig& config, const CampaignSpec& spec, const CampaignOptions& options) {
   CampaignHeader header;
-  header.config_digest = model::Sha256Hex(config.resolved.dump());
+  header.config_digest = Sha256Hex(config.resolved.dump());
   header.seed = options.seed;
   header.samples = spec.SamplesFor(options.samples);
   header.scales = spec.scales;

@@ -9,7 +9,7 @@ heliadapt_add_test(user_errors_cli_test SOURCES user_errors_cli_test.cc)
 add_test(NAME PackageTest.FindPackageAndLinkDesign
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(PackageTest.FindPackageAndLinkDesign PROPERTIES
-  LABELS e2e PASS_REGULAR_EXPRESSION "heliadapt [0-9.]+ u" FAIL_REGULAR_EXPRESSION "did not read" TIMEOUT 300)
+  LABELS e2e TIMEOUT 300)  # the script's exit code decides: it checks every output itself
 heliadapt_add_test(golden_trace_cli_test SOURCES golden_trace_cli_test.cc)
 
 # A 4-shard campaign on a single-node Slurm started by the test (tests/e2e/slurm_campaign_test.sh).

@@ -13,7 +13,9 @@ flag() { sed -n "s/^$1:[A-Z]*=//p" "$build_dir/CMakeCache.txt"; }
 cmake -S "$source_dir/tests/e2e/package_consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_CXX_FLAGS="$(flag CMAKE_CXX_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(flag CMAKE_EXE_LINKER_FLAGS)" >/dev/null
 cmake --build "$work/build" >/dev/null
-"$work/build/consumer"
+consumer_output="$("$work/build/consumer")"
+echo "$consumer_output"
+grep -qE "heliadapt [0-9.]+ u" <<<"$consumer_output" || { echo "the consumer's output is not as expected" >&2; exit 1; }
 # The C++ quick start (docs/cpp_quickstart.md) on the main job's configuration.
 "$work/build/quickstart" "$source_dir/examples/pipeline_helicopter.yaml" "$work/quickstart_out"
 test -s "$work/quickstart_out/report.md"
@@ -22,3 +24,14 @@ test -s "$work/quickstart_out/report.md"
 info="$(cd "$work" && "$work/prefix/bin/heliadapt" info --model mambo --json)"
 grep -q "\"$work/prefix/share/heliadapt/heli_model/params/mambo.yaml\"" <<<"$info" ||
   { echo "installed heliadapt did not read mambo from its prefix:" >&2; grep -m3 params <<<"$info" >&2; exit 1; }
+# The installed program loads the MAT writer from its own prefix (lib/.../heliadapt) only when a
+# .mat file is asked for, and links neither libmatio (with HDF5 and libcurl) nor libcrypto.
+plugin="$(find "$work/prefix" -name 'libheliadapt_matio.so')"
+test -n "$plugin" || { echo "the MAT plugin was not installed" >&2; exit 1; }
+if ldd "$work/prefix/bin/heliadapt" | grep -E 'libmatio|libhdf5|libcurl|libcrypto' >&2; then
+  echo "the installed heliadapt links libraries only the MAT export needs" >&2; exit 1
+fi
+(cd "$work" && "$work/prefix/bin/heliadapt" design --config "$source_dir/examples/design_lq_forward.yaml" \
+  --out "$work/mat_out" >/dev/null)
+test -s "$work/mat_out/gains_lq_forward.mat" ||
+  { echo "installed heliadapt did not write the MAT file" >&2; exit 1; }
