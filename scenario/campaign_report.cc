@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/sha256.h"
 #include "heli_model/parameters.h"
 #include "scenario/config.h"
@@ -177,7 +178,7 @@ std::pair<CampaignHeader, std::vector<SampleResult>> ReadShard(const std::filesy
   const std::string label = path.string();
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(model::ReadWholeFile(path));
+    j = nlohmann::json::parse(ReadInputFile(path, "campaign shard", kMaxShardBytes));
   } catch (const nlohmann::json::exception& error) {
     throw InputError(label, 0, "", std::string("not a campaign shard (JSON: ") + error.what() + ")");
   }

@@ -5,6 +5,7 @@
 // that replays each. Shard files (one per `--shard K/M`) hold the per-sample outcomes so that
 // `heliadapt campaign merge` can check and combine them.
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -76,7 +77,13 @@ CampaignHeader MakeCampaignHeader(const ScenarioConfig& config, const CampaignSp
 /// A shard file: {"format": "heliadapt.campaign_shard/1", header, "results": [...]}.
 nlohmann::json ShardJson(const CampaignHeader& header, const std::vector<SampleResult>& results,
                          const model::Plant& plant);
-/// Parses a shard file (InputError naming the file and key when it is not one).
+/// Largest shard file read (merge, --resume): 1 GiB. A result of a two-controller helicopter
+/// campaign takes about 2.2 kB, so a shard holds some 450,000 (sample, scale) results; a
+/// 10,000-draw campaign in 4 shards writes 11 MB per shard.
+inline constexpr std::size_t kMaxShardBytes = std::size_t{1} << 30;
+
+/// Parses a shard file (InputError naming the file and key when it is not one, or when it is
+/// larger than kMaxShardBytes).
 std::pair<CampaignHeader, std::vector<SampleResult>> ReadShard(const std::filesystem::path& path);
 
 /// Merges shards: every (scale, sample) of the campaign exactly once, else InputError naming

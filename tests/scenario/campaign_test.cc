@@ -164,6 +164,37 @@ TEST(CampaignTest, ResultsDoNotDependOnThreadsOrShards) {
   }
 }
 
+// A shard of a large campaign (10,000 draws in 4 shards write 11 MB each) is read back whole:
+// the configuration files' 4 MiB limit does not apply to it.
+TEST(CampaignTest, LargeShardIsReadBack) {
+  const Fixture f = Fixture::Make(kDispersions);
+  CampaignOptions options;
+  options.samples = 1;
+  options.threads = 1;
+  const std::vector<SampleResult> flown = RunCampaign(f.prepared, f.designs, *f.config.campaign, options);
+  ASSERT_EQ(flown.size(), 2u);  // 1 sample at 2 scales
+  std::vector<SampleResult> many;
+  const long samples = 2500;
+  for (long i = 0; i < samples; ++i) {
+    for (SampleResult r : flown) {
+      r.draw.index = i;
+      many.push_back(std::move(r));
+    }
+  }
+  options.samples = samples;
+  const CampaignHeader header = MakeCampaignHeader(f.config, *f.config.campaign, options);
+  const std::string path = "/tmp/heliadapt_campaign_test_large_shard.json";
+  const std::string text = ShardJson(header, many, *f.config.sim_plant).dump();
+  ASSERT_GT(text.size(), std::size_t{4} << 20);
+  std::ofstream(path) << text;
+  const auto shard = ReadShard(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(shard.second.size(), many.size());
+  CampaignHeader merged;
+  EXPECT_EQ(MergeShards({shard}, &merged).size(), many.size());
+  EXPECT_EQ(merged.samples, samples);
+}
+
 TEST(CampaignTest, ResumedShardSkipsFinishedSamples) {
   const Fixture f = Fixture::Make(kDispersions);
   CampaignOptions options;
