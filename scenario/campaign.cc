@@ -189,6 +189,7 @@ Draw DrawSample(const CampaignSpec& spec, std::uint64_t seed, long index, double
     draw.turbulence_scale = std::max(0.0, spec.turbulence_scale->Draw(scale, uniform, normal));
   }
   draw.turbulence_seed = generator();
+  draw.noise_seed = generator();
   return draw;
 }
 
@@ -204,6 +205,7 @@ nlohmann::json Draw::ToJson(const model::Plant& plant) const {
   j["initial_offsets"] = offsets;
   j["turbulence_scale"] = turbulence_scale;
   j["turbulence_seed"] = turbulence_seed;
+  j["noise_seed"] = noise_seed;
   return j;
 }
 
@@ -223,7 +225,9 @@ sim::SimulationOptions DrawOptions(const ScenarioConfig& config, const Draw& dra
   sim::SimulationOptions options = config.scenario->options;
   options.input_delay_s = draw.input_delay_s;
   for (double& sigma : options.output_noise_std) sigma *= draw.noise_scale;
-  options.noise_seed = options.noise_seed ^ static_cast<unsigned>(draw.index * 2654435761u);
+  // The draw's own noise: from the (seed, index) generator like every other random figure of
+  // the draw, combined with the scenario's noise seed.
+  options.noise_seed = options.noise_seed ^ static_cast<unsigned>(draw.noise_seed ^ (draw.noise_seed >> 32));
   if (options.turbulence) {
     options.turbulence = options.turbulence->Scaled(draw.turbulence_scale);
     options.turbulence_seed = draw.turbulence_seed;

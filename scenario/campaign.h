@@ -89,6 +89,7 @@ struct Draw {
   std::vector<std::pair<int, double>> initial_offsets;  ///< state index -> offset
   double turbulence_scale = 1.0;     ///< factor on simulation.turbulence's intensities
   std::uint64_t turbulence_seed = 0; ///< seed of the draw's gusts (from the draw's generator)
+  std::uint64_t noise_seed = 0;      ///< seed of the draw's sensor noise (from the draw's generator)
   nlohmann::json ToJson(const model::Plant& plant) const;
 };
 

@@ -92,6 +92,13 @@ TEST(CampaignTest, DrawsDependOnSeedAndIndexAlone) {
   EXPECT_EQ(a.perturbations[0].scale, b.perturbations[0].scale);
   EXPECT_NE(a.perturbations[0].scale, c.perturbations[0].scale);
   EXPECT_EQ(a.perturbations[1].scale, a.perturbations[2].scale);
+  // The sensor noise and the gusts are the draw's too: the same for the same (seed, index),
+  // different for another index or another campaign seed, and the same at both scales.
+  EXPECT_EQ(a.noise_seed, b.noise_seed);
+  EXPECT_NE(a.noise_seed, c.noise_seed);
+  EXPECT_NE(a.noise_seed, DrawSample(spec, 8, 3, 1.0).noise_seed);
+  EXPECT_NE(a.turbulence_seed, DrawSample(spec, 8, 3, 1.0).turbulence_seed);
+  EXPECT_EQ(a.noise_seed, DrawSample(spec, 7, 3, 2.0).noise_seed);
   for (long i = 0; i < 200; ++i) {
     const Draw d = DrawSample(spec, 1, i, 1.0), wide = DrawSample(spec, 1, i, 2.0);
     EXPECT_GE(d.perturbations[0].scale, 0.8);
