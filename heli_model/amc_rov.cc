@@ -93,9 +93,14 @@ AmcRov::AmcRov(AmcRovParams params, ParameterSource source, AmcRovOptions option
 
 AmcRov AmcRov::FromFile(const std::filesystem::path& file,
                         const std::vector<ParameterPerturbation>& perturbations, AmcRovOptions options) {
+  return FromFile(ParameterFile::Read(file), perturbations, options);
+}
+
+AmcRov AmcRov::FromFile(const ParameterFile& file, const std::vector<ParameterPerturbation>& perturbations,
+                        AmcRovOptions options) {
   ParameterSource source;
   AmcRovParams params = LoadParameters(file, "amc_rov", kAmcRovParameters, &source);
-  ApplyPerturbations(perturbations, kAmcRovParameters, "amc_rov", file.string(), &params, &source);
+  ApplyPerturbations(perturbations, kAmcRovParameters, "amc_rov", file.path.string(), &params, &source);
   return AmcRov(params, std::move(source), options);
 }
 

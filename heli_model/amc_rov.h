@@ -114,6 +114,9 @@ class AmcRov {
   static AmcRov FromFile(const std::filesystem::path& file,
                          const std::vector<ParameterPerturbation>& perturbations,
                          AmcRovOptions options = {});
+  /// The same, on a file already read and parsed (MakePlant's).
+  static AmcRov FromFile(const ParameterFile& file, const std::vector<ParameterPerturbation>& perturbations,
+                     AmcRovOptions options = {});
 
   std::string kind() const { return "amc_rov"; }
   const SignalLayout& states() const { return states_; }

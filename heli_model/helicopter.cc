@@ -266,11 +266,15 @@ Helicopter::Helicopter(HelicopterParams params, ParameterSource source, Helicopt
 }
 
 Helicopter Helicopter::FromFile(const std::filesystem::path& file,
-                                const std::vector<ParameterPerturbation>& perturbations,
+                                const std::vector<ParameterPerturbation>& perturbations, HelicopterOptions options) {
+  return FromFile(ParameterFile::Read(file), perturbations, options);
+}
+
+Helicopter Helicopter::FromFile(const ParameterFile& file, const std::vector<ParameterPerturbation>& perturbations,
                                 HelicopterOptions options) {
   ParameterSource source;
   HelicopterParams params = LoadParameters(file, "helicopter", kHelicopterParameters, &source);
-  ApplyPerturbations(perturbations, kHelicopterParameters, "helicopter", file.string(), &params, &source);
+  ApplyPerturbations(perturbations, kHelicopterParameters, "helicopter", file.path.string(), &params, &source);
   return Helicopter(params, std::move(source), options);
 }
 

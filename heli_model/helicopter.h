@@ -245,6 +245,9 @@ class Helicopter {
   static Helicopter FromFile(const std::filesystem::path& file,
                              const std::vector<ParameterPerturbation>& perturbations,
                              HelicopterOptions options = {});
+  /// The same, on a file already read and parsed (MakePlant's).
+  static Helicopter FromFile(const ParameterFile& file, const std::vector<ParameterPerturbation>& perturbations,
+                     HelicopterOptions options = {});
 
   std::string kind() const { return "helicopter"; }
   const SignalLayout& states() const { return states_; }

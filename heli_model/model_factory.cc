@@ -11,23 +11,24 @@ namespace heliadapt::model {
 
 std::unique_ptr<Plant> MakePlant(const std::filesystem::path& parameter_file,
                                  const PlantOptions& options) {
-  const ConfigNode header = ConfigNode::Parse(ReadWholeFile(parameter_file), parameter_file.string());
+  const ParameterFile file = ParameterFile::Read(parameter_file);
+  const ConfigNode& header = file.root;
   const std::string kind = header.GetChoice("model", {"helicopter", "quadrotor", "amc_rov"});
   if (kind == "helicopter") {
     HelicopterOptions helicopter_options;
     helicopter_options.servos = options.servos;
     helicopter_options.rate_limits = options.rate_limits;
     return std::make_unique<PlantAdapter<Helicopter>>(
-        Helicopter::FromFile(parameter_file, options.perturbations, helicopter_options));
+        Helicopter::FromFile(file, options.perturbations, helicopter_options));
   }
   if (options.servos) {
     throw header.Error("model", "servos: true is for the helicopter; the " + kind + " has none");
   }
   if (kind == "amc_rov") {
-    return std::make_unique<PlantAdapter<AmcRov>>(AmcRov::FromFile(parameter_file, options.perturbations));
+    return std::make_unique<PlantAdapter<AmcRov>>(AmcRov::FromFile(file, options.perturbations));
   }
   return std::make_unique<PlantAdapter<Quadrotor>>(
-      Quadrotor::FromFile(parameter_file, options.perturbations));
+      Quadrotor::FromFile(file, options.perturbations));
 }
 
 namespace {

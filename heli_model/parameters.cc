@@ -13,6 +13,12 @@ std::string ReadWholeFile(const std::filesystem::path& path) {
   return ReadInputFile(path, "parameter file");
 }
 
+ParameterFile ParameterFile::Read(const std::filesystem::path& path) {
+  std::string bytes = ReadWholeFile(path);
+  ConfigNode root = ConfigNode::Parse(bytes, path.string());
+  return {path, std::move(bytes), std::move(root)};
+}
+
 namespace detail {
 
 ConfigNode OpenParameterFile(const ConfigNode& root, const std::string& model_kind,

@@ -68,6 +68,17 @@ struct ParameterSource {
 /// InputError when it cannot be read.
 std::string ReadWholeFile(const std::filesystem::path& path);
 
+/// A parameter file read and parsed once: MakePlant reads its `model:` to choose the model and
+/// hands the same document to the model's loader (a parse of the 6.5 kB helicopter file costs
+/// about as much as the whole trim computation).
+struct ParameterFile {
+  std::filesystem::path path;
+  std::string bytes;   ///< the file's bytes (hashed into ParameterSource::sha256)
+  ConfigNode root;     ///< the parsed document
+  /// Reads and parses `path`. Throws InputError when it cannot be read or is not YAML.
+  static ParameterFile Read(const std::filesystem::path& path);
+};
+
 namespace detail {
 /// Shared, table-independent part of the loader: validates the header and returns the
 /// `parameters` node. Throws InputError.
@@ -82,10 +93,11 @@ void CheckRange(const std::string& file, const std::string& name, double value, 
 /// Loads a parameter file for `model_kind` against `table`. Throws InputError naming the file,
 /// line and key for a missing, unknown, mis-united, non-finite or out-of-range value.
 template <typename Params, std::size_t N>
-Params LoadParameters(const std::filesystem::path& path, const std::string& model_kind,
+Params LoadParameters(const ParameterFile& file, const std::string& model_kind,
                       const ParameterSpec<Params> (&table)[N], ParameterSource* source) {
-  const std::string bytes = ReadWholeFile(path);
-  const ConfigNode root = ConfigNode::Parse(bytes, path.string());
+  const std::filesystem::path& path = file.path;
+  const std::string& bytes = file.bytes;
+  const ConfigNode& root = file.root;
   std::string set_name;
   const ConfigNode parameters = detail::OpenParameterFile(root, model_kind, &set_name);
   Params params{};
@@ -102,6 +114,13 @@ Params LoadParameters(const std::filesystem::path& path, const std::string& mode
   root.CheckAllKeysUsed();
   if (source != nullptr) *source = std::move(meta);
   return params;
+}
+
+/// LoadParameters on the file at `path`, read and parsed here.
+template <typename Params, std::size_t N>
+Params LoadParameters(const std::filesystem::path& path, const std::string& model_kind,
+                      const ParameterSpec<Params> (&table)[N], ParameterSource* source) {
+  return LoadParameters(ParameterFile::Read(path), model_kind, table, source);
 }
 
 namespace detail {

@@ -138,11 +138,15 @@ Quadrotor::Quadrotor(QuadrotorParams params, ParameterSource source, QuadrotorOp
 }
 
 Quadrotor Quadrotor::FromFile(const std::filesystem::path& file,
-                              const std::vector<ParameterPerturbation>& perturbations,
+                              const std::vector<ParameterPerturbation>& perturbations, QuadrotorOptions options) {
+  return FromFile(ParameterFile::Read(file), perturbations, options);
+}
+
+Quadrotor Quadrotor::FromFile(const ParameterFile& file, const std::vector<ParameterPerturbation>& perturbations,
                               QuadrotorOptions options) {
   ParameterSource source;
   QuadrotorParams params = LoadParameters(file, "quadrotor", kQuadrotorParameters, &source);
-  ApplyPerturbations(perturbations, kQuadrotorParameters, "quadrotor", file.string(), &params, &source);
+  ApplyPerturbations(perturbations, kQuadrotorParameters, "quadrotor", file.path.string(), &params, &source);
   return Quadrotor(params, std::move(source), options);
 }
 

@@ -109,6 +109,9 @@ class Quadrotor {
   static Quadrotor FromFile(const std::filesystem::path& file,
                             const std::vector<ParameterPerturbation>& perturbations,
                             QuadrotorOptions options = {});
+  /// The same, on a file already read and parsed (MakePlant's).
+  static Quadrotor FromFile(const ParameterFile& file, const std::vector<ParameterPerturbation>& perturbations,
+                     QuadrotorOptions options = {});
 
   std::string kind() const { return "quadrotor"; }
   /// e0 e1 e2 e3 u v w p q r x y z Omega1..Omega4 (17).
