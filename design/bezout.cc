@@ -822,7 +822,7 @@ void Residuals(const BezoutProblem& problem, const BezoutSystem& system, const E
   for (const auto& e : system.raw_entries) dense_M(e.row(), e.col()) += e.value();
   summary.system_residual =
       (dense_M * X - raw_rhs).norm() / std::max(dense_M.norm() * X.norm() + raw_rhs.norm(), 1e-300);
-  MatrixCoefficients lhs_c, lhs_d = solution->controller.D;
+  const MatrixCoefficients& lhs_d = solution->controller.D;
   const MatrixCoefficients ZcRp = q > 0 ? Multiply(solution->controller.C, problem.R_p) : MatrixCoefficients{};
   const MatrixCoefficients ZdZp = Multiply(lhs_d, problem.Z_p);
   const MatrixCoefficients lhs = ZcRp.empty() ? ZdZp : Add(ZcRp, ZdZp, 1.0);
