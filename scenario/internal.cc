@@ -59,8 +59,13 @@ std::string DemandsBeyondLimits(const sim::SimulationResult& result) {
   std::string text;
   for (const sim::InputUsage& u : result.input_usage) {
     if (u.samples_beyond == 0) continue;
-    text += (text.empty() ? "" : ", ") + u.name + " " + Fixed(100.0 * u.fraction_beyond(), 1) + " % of the time (peak " +
-            Fixed(100.0 * u.peak_excess(), 0) + " % of its range beyond)";
+    // Below 0.05 % the share would print as 0.0 %: the sample count says it.
+    const double percent = 100.0 * u.fraction_beyond();
+    const std::string share = percent >= 0.05 ? Fixed(percent, 1) + " % of the time"
+                                              : std::to_string(u.samples_beyond) + " of " + std::to_string(u.samples) +
+                                                    " samples";
+    text += (text.empty() ? "" : ", ") + u.name + " " + share + " (peak " + Fixed(100.0 * u.peak_excess(), 0) +
+            " % of its range beyond)";
   }
   return text;
 }
