@@ -20,7 +20,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libslicot-dev liblapack-dev libblas-dev libssl-dev libmatio-dev libboost-dev
+  libslicot-dev liblapack-dev libblas-dev libmatio-dev libboost-dev
   slurmctld slurmd slurm-client munge
 )
 missing=()
@@ -39,9 +39,16 @@ if ((${#missing[@]})); then
 fi
 
 jobs="$(nproc 2>/dev/null || echo 2)"
-echo "== configure and build (release, ${jobs} jobs)"
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$jobs"
+if [ "$mode" = run ]; then
+  # The main job needs the command-line program only; the tests and benchmarks are built by
+  # `test` (incrementally, on top of this).
+  echo "== configure and build the command line (release, ${jobs} jobs)"
+  cmake --build --preset release -j "$jobs" --target heliadapt
+else
+  echo "== configure and build everything (release, ${jobs} jobs)"
+  cmake --build --preset release -j "$jobs"
+fi
 
 if [ "$mode" = test ]; then
   echo "== test suite"
