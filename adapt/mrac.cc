@@ -1,12 +1,14 @@
 #include "adapt/mrac.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "core/error.h"
+#include "heli_model/attitude.h"
 #include "heli_model/quadrotor.h"
 
 namespace heliadapt::adapt {
@@ -21,14 +23,6 @@ const model::Quadrotor& AsQuadrotor(const model::Plant& plant) {
 
 bool IsWholeMultiple(double ratio) {
   return ratio >= 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) <= 1e-6 * ratio;
-}
-
-// ZYX Euler angles of a scalar-first quaternion (body to NED).
-void EulerFromQuaternion(double e0, double e1, double e2, double e3, double* phi, double* theta,
-                         double* psi) {
-  *phi = std::atan2(2.0 * (e0 * e1 + e2 * e3), 1.0 - 2.0 * (e1 * e1 + e2 * e2));
-  *theta = std::asin(std::clamp(2.0 * (e0 * e2 - e3 * e1), -1.0, 1.0));
-  *psi = std::atan2(2.0 * (e0 * e3 + e1 * e2), 1.0 - 2.0 * (e2 * e2 + e3 * e3));
 }
 
 double WrapAngle(double angle_rad) { return std::remainder(angle_rad, 2.0 * std::numbers::pi); }
@@ -174,7 +168,11 @@ QuadAltitudeController::QuadAltitudeController(const QuadAltitudeOptions& option
   mixer_.col(0) = quad.Mix(1.0, Eigen::Vector3d::Zero());
   for (int i = 0; i < 3; ++i) mixer_.col(i + 1) = quad.Mix(0.0, Eigen::Vector3d::Unit(i));
   inertia_ = Eigen::Vector3d(params.Ixx, params.Iyy, params.Izz);
-  EulerFromQuaternion(x0[0], x0[1], x0[2], x0[3], &phi_trim_rad_, &theta_trim_rad_, &psi_trim_rad_);
+  double trim_euler_rad[3];
+  model::UnitQuaternionToEuler(x0.data(), trim_euler_rad);
+  phi_trim_rad_ = trim_euler_rad[0];
+  theta_trim_rad_ = trim_euler_rad[1];
+  psi_trim_rad_ = trim_euler_rad[2];
 
   Reset();
 }
@@ -231,12 +229,9 @@ void QuadAltitudeController::Update(double /*t_s*/, double dt_s, const Eigen::Ve
   HELIADAPT_CHECK(std::abs(dt_s - period_s_) <= 1e-9 + 1e-6 * period_s_,
                   "Update() must be called at the configured controller_rate_hz");
   HELIADAPT_CHECK(y.size() == model::Quadrotor::kNumOutputs && command.size() == 1, "signal sizes");
-  const double e0 = y[0], e1 = y[1], e2 = y[2], e3 = y[3];
-  // Vertical speed up = -(third row of R(e)) . v_B.
-  const double down_x = 2.0 * (e1 * e3 - e0 * e2);
-  const double down_y = 2.0 * (e2 * e3 + e0 * e1);
-  const double down_z = e0 * e0 - e1 * e1 - e2 * e2 + e3 * e3;
-  const double climb_rate_m_s = -(down_x * y[4] + down_y * y[5] + down_z * y[6]);
+  // Vertical speed up = -(third row of R_NB(e)) . v_B, e = y[0..3].
+  const std::array<double, 9> R_NB = model::QuaternionToRotation(y[0], y[1], y[2], y[3]);
+  const double climb_rate_m_s = -(R_NB[6] * y[4] + R_NB[7] * y[5] + R_NB[8] * y[6]);
   const double altitude_m = -y[12];
   const double altitude_command_m = -command[0];
   const bool mrac = adaptive();
@@ -317,8 +312,9 @@ void QuadAltitudeController::Update(double /*t_s*/, double dt_s, const Eigen::Ve
   }
 
   // Attitude PD, every call: level at the trim's roll/pitch, the trim's heading.
-  double phi = 0.0, theta = 0.0, psi = 0.0;
-  EulerFromQuaternion(e0, e1, e2, e3, &phi, &theta, &psi);
+  double euler_rad[3];  // of y[0..3] as it is measured (near unit, not normalised)
+  model::UnitQuaternionToEuler(y.data(), euler_rad);
+  const double phi = euler_rad[0], theta = euler_rad[1], psi = euler_rad[2];
   const double w_att = options_.attitude_bandwidth_rad_s, w_yaw = options_.yaw_bandwidth_rad_s;
   const double zeta = options_.attitude_damping;
   const Eigen::Vector3d torque_Nm(

@@ -69,6 +69,7 @@
 //    point; the rigid body and the position kinematics keep the inertial velocity. Gust
 //    gradients (rotary gusts p_g, q_g, r_g) are not modelled.
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -82,6 +83,7 @@
 
 #include "core/error.h"
 #include "core/signals.h"
+#include "heli_model/attitude.h"
 #include "heli_model/parameters.h"
 #include "heli_model/plant.h"
 
@@ -502,13 +504,8 @@ auto Helicopter::AirVelocityAndAttitude(const T* x, const T* v_wind_B_m_s) const
   const T w_air = v_wind_B_m_s ? w - v_wind_B_m_s[2] : w;
 
   // Body-to-NED rotation matrix of the (not necessarily unit) quaternion.
-  const T r00 = e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3, r01 = T(2.0) * (e1 * e2 - e0 * e3),
-          r02 = T(2.0) * (e1 * e3 + e0 * e2);
-  const T r10 = T(2.0) * (e1 * e2 + e0 * e3), r11 = e0 * e0 - e1 * e1 + e2 * e2 - e3 * e3,
-          r12 = T(2.0) * (e2 * e3 - e0 * e1);
-  const T r20 = T(2.0) * (e1 * e3 - e0 * e2), r21 = T(2.0) * (e2 * e3 + e0 * e1),
-          r22 = e0 * e0 - e1 * e1 - e2 * e2 + e3 * e3;
-  return {u_air, v_air, w_air, r00, r01, r02, r10, r11, r12, r20, r21, r22};
+  const std::array<T, 9> R_NB = QuaternionToRotation(e0, e1, e2, e3);
+  return {u_air, v_air, w_air, R_NB[0], R_NB[1], R_NB[2], R_NB[3], R_NB[4], R_NB[5], R_NB[6], R_NB[7], R_NB[8]};
 }
 
 template <typename T>

@@ -31,6 +31,7 @@
 #include <string>
 #include <vector>
 
+#include "heli_model/attitude.h"
 #include "heli_model/parameters.h"
 #include "heli_model/plant.h"
 
@@ -230,10 +231,12 @@ void Quadrotor::Derivatives(const T* x, const T* u, const T* v_wind_B_m_s, T* xd
   const T v_air = v_wind_B_m_s ? v_B - v_wind_B_m_s[1] : v_B;
   const T w_air = v_wind_B_m_s ? w_B - v_wind_B_m_s[2] : w_B;
 
-  // Third row of R(e) (NED z of each body axis): the body-axis components of "down".
-  const T down_x = T(2.0) * (e1 * e3 - e0 * e2);
-  const T down_y = T(2.0) * (e2 * e3 + e0 * e1);
-  const T down_z = e0 * e0 - e1 * e1 - e2 * e2 + e3 * e3;
+  // Body-to-NED rotation of the (not necessarily unit) quaternion. Its third row (NED z of each
+  // body axis) is the body-axis components of "down".
+  const std::array<T, 9> R_NB = QuaternionToRotation(e0, e1, e2, e3);
+  const T& down_x = R_NB[6];
+  const T& down_y = R_NB[7];
+  const T& down_z = R_NB[8];
 
   // Motors: target speed from the clipped command, first-order lag with blended tau.
   T omega_dot[4];
@@ -317,10 +320,8 @@ void Quadrotor::Derivatives(const T* x, const T* u, const T* v_wind_B_m_s, T* xd
   xdot[3] = T(0.5) * (e0 * r + e1 * q - e2 * p) + restore * e3;
 
   // Position: dp_N/dt = R(e) v_B.
-  xdot[10] = (e0 * e0 + e1 * e1 - e2 * e2 - e3 * e3) * u_B + T(2.0) * (e1 * e2 - e0 * e3) * v_B +
-             T(2.0) * (e1 * e3 + e0 * e2) * w_B;
-  xdot[11] = T(2.0) * (e1 * e2 + e0 * e3) * u_B + (e0 * e0 - e1 * e1 + e2 * e2 - e3 * e3) * v_B +
-             T(2.0) * (e2 * e3 - e0 * e1) * w_B;
+  xdot[10] = R_NB[0] * u_B + R_NB[1] * v_B + R_NB[2] * w_B;
+  xdot[11] = R_NB[3] * u_B + R_NB[4] * v_B + R_NB[5] * w_B;
   xdot[12] = down_x * u_B + down_y * v_B + down_z * w_B;
 
   for (int i = 0; i < 4; ++i) xdot[13 + i] = omega_dot[i];

@@ -46,9 +46,7 @@ Eigen::VectorXd Coordinates::FromPlantState(const Eigen::VectorXd& x) const {
     Eigen::Vector4d e = x.segment<4>(e0_);
     HELIADAPT_CHECK(e.norm() > 0.0, "zero attitude quaternion");
     e.normalize();
-    xi[phi_] = std::atan2(2.0 * (e[0] * e[1] + e[2] * e[3]), 1.0 - 2.0 * (e[1] * e[1] + e[2] * e[2]));
-    xi[phi_ + 1] = std::asin(std::clamp(2.0 * (e[0] * e[2] - e[1] * e[3]), -1.0, 1.0));
-    xi[phi_ + 2] = std::atan2(2.0 * (e[0] * e[3] + e[1] * e[2]), 1.0 - 2.0 * (e[2] * e[2] + e[3] * e[3]));
+    model::UnitQuaternionToEuler(e.data(), xi.data() + phi_);
   }
   return xi;
 }
@@ -78,7 +76,7 @@ double Coordinates::AttitudeKinematicsMismatch(const Eigen::VectorXd& x, const E
   for (int k = 0; k < 3; ++k) angles[k] = Dual(xi[phi_ + k], 0);
   for (int k = 0; k < 3; ++k) angles[k].v[0] = xi_dot[phi_ + k];
   Dual e[4];
-  QuaternionFromEuler(angles[0], angles[1], angles[2], e);
+  model::EulerToQuaternion(angles[0], angles[1], angles[2], e);
   // The plant's quaternion may be -q(Euler) (same attitude).
   Eigen::Vector4d q_euler(e[0].a, e[1].a, e[2].a, e[3].a);
   const double sign = q_euler.dot(x.segment<4>(e0_)) < 0.0 ? -1.0 : 1.0;

@@ -14,10 +14,8 @@
 // so that a Jet through it gives the exact Jacobian in xi. The quaternion rows of f are not used
 // (on the unit sphere they equal dX/dxi * xi_dot when the plant's quaternion kinematics are the
 // standard qdot = 0.5 q (x) [0 p q r]; AttitudeKinematicsMismatch() checks this).
-//  (a) e0 = c(phi/2) c(theta/2) c(psi/2) + s(phi/2) s(theta/2) s(psi/2)
-//      e1 = s(phi/2) c(theta/2) c(psi/2) - c(phi/2) s(theta/2) s(psi/2)
-//      e2 = c(phi/2) s(theta/2) c(psi/2) + s(phi/2) c(theta/2) s(psi/2)
-//      e3 = c(phi/2) c(theta/2) s(psi/2) - s(phi/2) s(theta/2) c(psi/2)
+//  (a) e = q_z(psi) (x) q_y(theta) (x) q_x(phi), model::EulerToQuaternion (heli_model/attitude.h,
+//      which states the conventions)
 //  (b) phi_dot = p + tan(theta) (q sin(phi) + r cos(phi)),  theta_dot = q cos(phi) - r sin(phi),
 //      psi_dot = (q sin(phi) + r cos(phi)) / cos(theta)
 // (standard aerospace relations, e.g. Stevens & Lewis, "Aircraft Control and Simulation", 1.3.)
@@ -29,7 +27,7 @@
 #include <Eigen/Core>
 
 #include "core/signals.h"
-#include "trim/trim_inl.h"
+#include "heli_model/attitude.h"
 
 namespace heliadapt::linearize {
 
@@ -77,18 +75,11 @@ class Coordinates {
 };
 
 template <typename T>
-void QuaternionFromEuler(const T& phi, const T& theta, const T& psi, T* e) {
-  // One definition of the ZYX Euler-to-quaternion map for the whole pipeline: the trim's, so
-  // the linearization's coordinates are those the trim point was found in.
-  trim::EulerToQuaternion(phi, theta, psi, e);
-}
-
-template <typename T>
 void Coordinates::ToPlantState(const T* xi, T* x) const {
   for (int k = 0; k < size(); ++k) {
     if (source_[k] >= 0) x[source_[k]] = xi[k];
   }
-  if (euler_) QuaternionFromEuler(xi[phi_], xi[phi_ + 1], xi[phi_ + 2], x + e0_);
+  if (euler_) model::EulerToQuaternion(xi[phi_], xi[phi_ + 1], xi[phi_ + 2], x + e0_);
 }
 
 template <typename T>

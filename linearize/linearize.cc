@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/report.h"
+#include "heli_model/attitude.h"
 #include "linearize/coordinates.h"
 
 namespace heliadapt::linearize {
@@ -663,7 +664,7 @@ std::pair<Eigen::VectorXd, Eigen::VectorXd> ReadOperatingPoint(const ConfigNode&
     }
     if (has_euler) {
       const int e0 = plant.states().IndexOf("e0");
-      QuaternionFromEuler(angles[0], angles[1], angles[2], x0.data() + e0);
+      model::EulerToQuaternion(angles[0], angles[1], angles[2], x0.data() + e0);
     }
   }
   if (auto input = node.OptionalChild("input")) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "heli_model/attitude.h"
 #include "sim/measurement.h"
 #include "sim/rk4.h"
 
@@ -316,14 +317,12 @@ SimulationResult Simulate(const model::Plant& plant, adapt::Controller& controll
     for (int i = 0; i < command.size(); ++i) row[c++] = command[i];
     for (int i = 0; i < num_outputs; ++i) row[c++] = x[output_indices[i]];
     if (euler) {
-      double phi, theta, psi;
-      QuaternionToEuler(x.data() + e0, &phi, &theta, &psi);
-      if (have_psi) psi = UnwrapAngle(psi, psi_previous);
+      double angles[3];  // phi, theta, psi
+      model::QuaternionToEuler(x.data() + e0, angles);
+      if (have_psi) angles[2] = UnwrapAngle(angles[2], psi_previous);
       have_psi = true;
-      psi_previous = psi;
-      row[c++] = phi;
-      row[c++] = theta;
-      row[c++] = psi;
+      psi_previous = angles[2];
+      for (const double angle : angles) row[c++] = angle;
     }
     if (reports_tracked) {
       const Eigen::VectorXd z = controller.TrackedOutputs();

@@ -4,17 +4,9 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "heli_model/attitude.h"
 
 namespace heliadapt::sim {
-
-void QuaternionToEuler(const double* e, double* phi, double* theta, double* psi) {
-  const double norm = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
-  HELIADAPT_CHECK(norm > 0.0, "zero attitude quaternion");
-  const double q0 = e[0] / norm, q1 = e[1] / norm, q2 = e[2] / norm, q3 = e[3] / norm;
-  *phi = std::atan2(2.0 * (q0 * q1 + q2 * q3), 1.0 - 2.0 * (q1 * q1 + q2 * q2));
-  *theta = std::asin(std::clamp(2.0 * (q0 * q2 - q1 * q3), -1.0, 1.0));
-  *psi = std::atan2(2.0 * (q0 * q3 + q1 * q2), 1.0 - 2.0 * (q2 * q2 + q3 * q3));
-}
 
 double UnwrapAngle(double psi, double previous) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -75,7 +67,7 @@ void DesignCoordinatesController::Rebuild(const Eigen::VectorXd& y) {
   }
   if (any_euler_) {
     double angles[3];
-    QuaternionToEuler(y.data() + e0_, &angles[0], &angles[1], &angles[2]);
+    model::QuaternionToEuler(y.data() + e0_, angles);
     if (psi_index_ >= 0) {
       angles[2] = UnwrapAngle(angles[2], have_psi_ ? psi_previous_ : spec_.xi0[psi_index_]);
       have_psi_ = true;

@@ -65,8 +65,6 @@ class DesignCoordinatesController : public adapt::ControllerDecorator {
   Eigen::VectorXd xi_, y_design_, z_;
 };
 
-/// Euler angles (phi, theta, psi) of the quaternion e (normalised inside), ZYX body to NED.
-void QuaternionToEuler(const double* e, double* phi, double* theta, double* psi);
 /// The angle psi + 2 pi k nearest to `previous`.
 double UnwrapAngle(double psi, double previous);
 

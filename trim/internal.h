@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "heli_model/attitude.h"
 #include "heli_model/plant.h"
 #include "trim/trim.h"
 
@@ -71,7 +72,7 @@ void EvaluateResidual(const model::Plant& plant, const Maneuver& maneuver, const
   T rates[3] = {T(0.0), T(0.0), T(0.0)};
   if (layout.roles.rigid_body()) {
     T e[4];
-    EulerToQuaternion(euler[0], euler[1], euler[2], e);
+    model::EulerToQuaternion(euler[0], euler[1], euler[2], e);
     for (int k = 0; k < 4; ++k) x[layout.roles.quaternion[k]] = e[k];
   }
   plant.Derivatives(x, u, xdot);

@@ -161,7 +161,7 @@ Maneuver MakeGeneralManeuver(const model::Plant& plant) {
   if (roles.rigid_body()) {
     double e[4];
     for (int k = 0; k < 4; ++k) e[k] = x0[roles.quaternion[k]];
-    euler0 = QuaternionToEuler(e);
+    model::QuaternionToEuler(e, euler0.data());
   } else {
     m.notes.push_back("no attitude (the plant has no quaternion): phi, theta, psi are not trim unknowns");
   }

@@ -304,7 +304,7 @@ TrimResult SolveTrim(const model::Plant& plant, const Maneuver& maneuver,
     if (problem.layout.roles.rigid_body()) {
       double e[4];
       for (int k = 0; k < 4; ++k) e[k] = (*warm_start_x)[problem.layout.roles.quaternion[k]];
-      euler = QuaternionToEuler(e);
+      model::QuaternionToEuler(e, euler.data());
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (maneuver.variables[i].fixed) continue;

@@ -1,19 +1,10 @@
-// Attitude conversions, option validation and the human summary of a trim.
+// Option validation and the human summary of a trim.
 #include "trim/trim.h"
 
 #include <cmath>
 #include <sstream>
 
 namespace heliadapt::trim {
-
-Eigen::Vector3d QuaternionToEuler(const double* e) {
-  const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3]);
-  const double q0 = e[0] / n, q1 = e[1] / n, q2 = e[2] / n, q3 = e[3] / n;
-  const double phi = std::atan2(2.0 * (q0 * q1 + q2 * q3), 1.0 - 2.0 * (q1 * q1 + q2 * q2));
-  const double sin_theta = std::clamp(2.0 * (q0 * q2 - q3 * q1), -1.0, 1.0);
-  const double psi = std::atan2(2.0 * (q0 * q3 + q1 * q2), 1.0 - 2.0 * (q2 * q2 + q3 * q3));
-  return {phi, std::asin(sin_theta), psi};
-}
 
 std::string TrimOptions::Validate() const {
   if (stage1_max_evaluations < 1) return "stage1_max_evaluations must be at least 1";

@@ -250,12 +250,4 @@ StartStatistics CompareRandomStarts(const model::Plant& plant, const Maneuver& m
                                     const TrimOptions& options, const TrimResult& reference,
                                     int count, unsigned seed, double match_tol = 1e-6);
 
-/// Euler angles (ZYX, rad) to the body-to-NED unit quaternion [e0 (scalar), e1, e2, e3], and
-/// back (theta in [-pi/2, pi/2]).
-template <typename T>
-void EulerToQuaternion(const T& phi, const T& theta, const T& psi, T* e);
-Eigen::Vector3d QuaternionToEuler(const double* e);
-
 }  // namespace heliadapt::trim
-
-#include "trim/trim_inl.h"

@@ -4,4 +4,5 @@ heliadapt_add_test(helicopter_test SOURCES helicopter_test.cc helicopter_derivat
   inflow_test.cc perturbation_test.cc helicopter_cli_test.cc LIBS heliadapt::heli_model)
 heliadapt_add_test(linear_plant_test SOURCES linear_plant_test.cc LIBS heliadapt::heli_model)
 heliadapt_add_test(wind_test SOURCES wind_test.cc LIBS heliadapt::heli_model)
+heliadapt_add_test(attitude_test SOURCES attitude_test.cc LIBS heliadapt::heli_model)
 heliadapt_add_test(amc_rov_test SOURCES amc_rov_test.cc LIBS heliadapt::heli_model)

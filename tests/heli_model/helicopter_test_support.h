@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "heli_model/attitude.h"
 #include "heli_model/helicopter.h"
 #include "tests/support/cli_runner.h"
 
@@ -20,10 +21,9 @@ inline model::Helicopter LoadXcell(const std::vector<model::ParameterPerturbatio
 
 /// Quaternion (body to NED) of Euler angles roll phi, pitch theta, yaw psi (3-2-1), rad.
 inline Eigen::Vector4d QuaternionFromEuler(double phi, double theta, double psi) {
-  const double c1 = std::cos(phi / 2), s1 = std::sin(phi / 2), c2 = std::cos(theta / 2),
-               s2 = std::sin(theta / 2), c3 = std::cos(psi / 2), s3 = std::sin(psi / 2);
-  return {c1 * c2 * c3 + s1 * s2 * s3, s1 * c2 * c3 - c1 * s2 * s3, c1 * s2 * c3 + s1 * c2 * s3,
-          c1 * c2 * s3 - s1 * s2 * c3};
+  Eigen::Vector4d e;
+  model::EulerToQuaternion(phi, theta, psi, e.data());
+  return e;
 }
 
 /// Body-to-NED rotation of a unit quaternion.

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "heli_model/attitude.h"
 #include "heli_model/held_states_plant.h"
 #include "tests/sim/toy_plant.h"
-#include "trim/trim_inl.h"
 
 namespace heliadapt::sim {
 namespace {
@@ -38,19 +38,6 @@ SignalLayout Layout(const std::vector<std::string>& names) {
   std::vector<SignalInfo> signals;
   for (const auto& n : names) signals.push_back({n, "1", ""});
   return SignalLayout(signals);
-}
-
-TEST(QuaternionToEulerTest, InvertsEulerToQuaternion) {
-  for (const auto& [phi, theta, psi] : std::vector<std::tuple<double, double, double>>{
-           {0.1, -0.2, 0.3}, {-1.0, 0.5, 2.9}, {0.0, 1.2, -3.0}, {0.7, -1.3, 0.0}}) {
-    double e[4];
-    trim::EulerToQuaternion(phi, theta, psi, e);
-    double a, b, c;
-    QuaternionToEuler(e, &a, &b, &c);
-    EXPECT_NEAR(a, phi, 1e-12);
-    EXPECT_NEAR(b, theta, 1e-12);
-    EXPECT_NEAR(c, psi, 1e-12);
-  }
 }
 
 TEST(UnwrapAngleTest, ContinuesPastPi) {
@@ -85,7 +72,7 @@ TEST(DesignCoordinatesControllerTest, RebuildsEulerAnglesAndUnwrapsHeading) {
   for (int k = 0; k <= 4; ++k) {
     const double psi = (170.0 + 5.0 * k) * kPi / 180.0;
     Eigen::VectorXd y(5);
-    trim::EulerToQuaternion(0.0, 0.1, psi, y.data());
+    model::EulerToQuaternion(0.0, 0.1, psi, y.data());
     y[4] = 11.0;
     adapter.Update(0.01 * k, 0.01, y, Eigen::VectorXd::Zero(1), &u);
     ASSERT_EQ(recording->seen.size(), 3);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "heli_model/attitude.h"
 #include "tests/support/matrix_compare.h"
 #include "tests/trim/toy_plant.h"
 #include "trim/internal.h"
@@ -20,28 +21,12 @@ using trim::TrimResult;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-TEST(TrimAttitude, EulerQuaternionRoundTrip) {
-  for (double phi : {-1.0, -0.2, 0.0, 0.4, 1.2}) {
-    for (double theta : {-1.2, -0.1, 0.0, 0.3, 1.1}) {
-      for (double psi : {-3.0, -0.5, 0.0, 2.0}) {
-        double e[4];
-        trim::EulerToQuaternion(phi, theta, psi, e);
-        EXPECT_NEAR(e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + e[3] * e[3], 1.0, 1e-15);
-        const Eigen::Vector3d back = trim::QuaternionToEuler(e);
-        EXPECT_NEAR(back[0], phi, 1e-12);
-        EXPECT_NEAR(back[1], theta, 1e-12);
-        EXPECT_NEAR(back[2], psi, 1e-12);
-      }
-    }
-  }
-}
-
 TEST(TrimAttitude, PitchUpTiltsBodyXUpward) {
   // Body-to-NED convention: with theta > 0 the body x axis points up (negative NED z), so the
   // gravity component along x_B is -g sin(theta).
   const auto plant = MakeToyPlant();
   double e[4];
-  trim::EulerToQuaternion(0.0, 0.3, 0.0, e);
+  model::EulerToQuaternion(0.0, 0.3, 0.0, e);
   Eigen::VectorXd x = plant.NominalState();
   for (int k = 0; k < 4; ++k) x[k] = e[k];
   Eigen::VectorXd u = Eigen::VectorXd::Zero(5);
