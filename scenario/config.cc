@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/suggest.h"
+#include "core/units.h"
 #include "heli_model/held_states_plant.h"
 #include "scenario/internal.h"
 #include "sim/closed_loop.h"
@@ -146,7 +147,10 @@ std::vector<PlotRequest> ReadPlots(const ConfigNode& plots) {
     request.x = p.Get<std::string>("x", "t");
     request.y = p.Get<std::string>("y");
     request.unit = p.Get<std::string>("unit", "");
-    if (!DisplayFactor(request.unit)) throw p.Error("unit", "one of m, m/s, ft, ft/s, rad, rad/s, deg, deg/s");
+    if (!DisplayFactor(request.unit)) {
+      throw p.Error("unit", "unknown unit '" + request.unit + "': expected one of " + UnitNames() +
+                                " (empty: the signal's SI unit)");
+    }
     request.x_unit = request.x == "t" ? "" : request.unit;
     request.title = p.Get<std::string>("title", "");
     request.file = ReadOutputFileName(p, "file", "");

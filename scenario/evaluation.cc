@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/units.h"
 #include "scenario/internal.h"
 
 namespace heliadapt::scenario {
@@ -223,7 +224,7 @@ std::optional<double> ClaimValue(const Verdict& verdict, const std::string& cont
   if (claim.metric == ClaimMetric::kPositionError || claim.metric == ClaimMetric::kPositionErrorSelf) {
     const auto& list = claim.metric == ClaimMetric::kPositionError ? c->position_error : c->position_error_self;
     for (const PositionFigures& w : list) {
-      if (claim.phase.empty() || w.window.name == claim.phase) return finite(w.at_end_m / 0.3048);
+      if (claim.phase.empty() || w.window.name == claim.phase) return finite(w.at_end_m / kFoot_m);
     }
     return std::nullopt;
   }

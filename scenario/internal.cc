@@ -2,10 +2,10 @@
 
 #include <filesystem>
 #include <iomanip>
-#include <numbers>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/units.h"
 
 namespace heliadapt::scenario {
 
@@ -16,10 +16,10 @@ std::string JoinNames(const std::vector<std::string>& names) {
 }
 
 std::optional<double> DisplayFactor(const std::string& unit) {
-  if (unit.empty() || unit == "m" || unit == "m/s" || unit == "rad" || unit == "rad/s" || unit == "s") return 1.0;
-  if (unit == "ft" || unit == "ft/s") return 0.3048;
-  if (unit == "deg" || unit == "deg/s") return std::numbers::pi / 180.0;
-  return std::nullopt;
+  if (unit.empty()) return 1.0;
+  const Unit* found = FindUnit(unit);
+  if (found == nullptr) return std::nullopt;
+  return found->to_si;
 }
 
 std::string SignalUnit(const model::Plant& plant, const std::string& name) {

@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/report.h"
+#include "core/units.h"
 #include "design/gain_file.h"
 #include "design/mat_export.h"
 #include "scenario/internal.h"
@@ -32,8 +33,8 @@ nlohmann::json PositionJson(const std::vector<PositionFigures>& list) {
   nlohmann::json out = nlohmann::json::array();
   for (const PositionFigures& w : list) {
     out.push_back({{"name", w.window.name}, {"start", w.window.t0_s}, {"end", w.window.t1_s}, {"max_m", w.max_m},
-                   {"max_ft", w.max_m / 0.3048}, {"at_end_m", Number(w.at_end_m)},
-                   {"at_end_ft", Number(w.at_end_m / 0.3048)}});
+                   {"max_ft", w.max_m / kFoot_m}, {"at_end_m", Number(w.at_end_m)},
+                   {"at_end_ft", Number(w.at_end_m / kFoot_m)}});
   }
   return out;
 }

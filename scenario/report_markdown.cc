@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/units.h"
 #include "scenario/internal.h"
 #include "scenario/report.h"
 #include "scenario/report_parts.h"
@@ -204,8 +205,8 @@ void PositionTables(const Verdict& verdict, std::ostringstream& md) {
     sim::MarkdownTable table({"controller", "window", "max [ft]", "at end [ft]"});
     for (const ControllerFigures& c : verdict.controllers) {
       for (const PositionFigures& w : self ? c.position_error_self : c.position_error) {
-        table.AddRow({c.name, w.window.name, sim::FormatSignificant(w.max_m / 0.3048, 3),
-                      sim::FormatSignificant(w.at_end_m / 0.3048, 3)});
+        table.AddRow({c.name, w.window.name, sim::FormatSignificant(w.max_m / kFoot_m, 3),
+                      sim::FormatSignificant(w.at_end_m / kFoot_m, 3)});
       }
     }
     md << "## " << title << "\n\n" << table.ToString() << "\n";

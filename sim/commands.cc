@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/units.h"
+
 namespace heliadapt::sim {
 
 double CommandSignal::Evaluate(double t_s) const {
@@ -51,24 +53,12 @@ void CommandSet::Evaluate(double t_s, Eigen::VectorXd* command) const {
 }
 
 double UnitToSi(const std::string& unit, const ConfigNode& where) {
-  constexpr double kFoot_m = 0.3048;
-  constexpr double kDegree_rad = std::numbers::pi / 180.0;
-  if (unit == "m/s" || unit == "m" || unit == "rad" || unit == "rad/s" || unit == "1") return 1.0;
-  if (unit == "ft/s" || unit == "ft") return kFoot_m;
-  if (unit == "deg" || unit == "deg/s") return kDegree_rad;
-  throw where.Error("unit", "unknown unit '" + unit + "': expected m/s, ft/s, m, ft, rad, deg, rad/s, deg/s or 1");
+  const Unit* found = FindUnit(unit);
+  if (found == nullptr) throw where.Error("unit", "unknown unit '" + unit + "': expected " + UnitNames({}, " or "));
+  return found->to_si;
 }
 
 namespace {
-
-// The SI unit a command unit converts to (empty for a unit UnitToSi does not know).
-std::string SiUnitOf(const std::string& unit) {
-  if (unit == "m/s" || unit == "ft/s") return "m/s";
-  if (unit == "m" || unit == "ft") return "m";
-  if (unit == "rad" || unit == "deg") return "rad";
-  if (unit == "rad/s" || unit == "deg/s") return "rad/s";
-  return unit == "1" ? "1" : "";
-}
 
 // A commanded value (SI) beyond this is a typing error, not a command a plant can follow.
 double CommandMagnitude(const std::string& si_unit) {
@@ -100,9 +90,10 @@ CommandSet ReadCommands(const ConfigNode& commands, const SignalLayout& outputs)
     signal.name = outputs[i].name;
     signal.display_unit = entry.Get<std::string>("unit", outputs[i].unit);
     const double scale = UnitToSi(signal.display_unit, entry);
+    // The unit must be one of the output's quantity unless the output is dimensionless or in a
+    // unit of no quantity of the table (a blended output, whose values take any unit's factor).
     const std::string& si_unit = outputs[i].unit;
-    if (const std::string given = SiUnitOf(signal.display_unit);
-        si_unit != "1" && !SiUnitOf(si_unit).empty() && given != si_unit) {
+    if (si_unit != "1" && FindUnit(si_unit) != nullptr && FindUnit(signal.display_unit)->si_unit != si_unit) {
       throw entry.Error("unit", "unit '" + signal.display_unit + "' is not a unit of " + si_unit + " (output '" +
                                     signal.name + "' is in " + si_unit + ")");
     }

@@ -8,12 +8,12 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/error.h"
+#include "core/units.h"
 
 namespace heliadapt::sim {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kFeet_m = 0.3048;
 
 // One second-order Dryden filter K (1 + sqrt(3) T s) / (1 + T s)^2, T = L / V, in controllable
 // form, discretized exactly at step h for unit white noise of intensity pi.
@@ -82,11 +82,11 @@ DrydenOptions DrydenOptions::Scaled(double factor) const {
 }
 
 DrydenOptions LowAltitudeDryden(double altitude_m, double wind_speed_6m_m_s, double airspeed_m_s) {
-  const double h_ft = altitude_m / kFeet_m;
+  const double h_ft = altitude_m / kFoot_m;
   const double base = 0.177 + 0.000823 * h_ft;
   DrydenOptions o;
   o.L_w_m = altitude_m;
-  o.L_u_m = o.L_v_m = h_ft / std::pow(base, 1.2) * kFeet_m;
+  o.L_u_m = o.L_v_m = h_ft / std::pow(base, 1.2) * kFoot_m;
   o.sigma_w_m_s = 0.1 * wind_speed_6m_m_s;
   o.sigma_u_m_s = o.sigma_v_m_s = o.sigma_w_m_s / std::pow(base, 0.4);
   o.airspeed_m_s = airspeed_m_s;

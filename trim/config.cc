@@ -1,57 +1,33 @@
 // Reading the `trim:` section (docs/trim.md). The paper's ft/s and deg/s stop here: every
 // value is converted to SI as it is read.
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <optional>
 #include <sstream>
 
+#include "core/units.h"
 #include "trim/internal.h"
 #include "trim/trim.h"
 
 namespace heliadapt::trim {
 namespace {
 
-struct UnitFactor {
-  const char* si_unit;
-  double factor;  // SI value = factor * given value
-};
-
-const std::map<std::string, UnitFactor>& Units() {
-  static const std::map<std::string, UnitFactor> units = {
-      {"m/s", {"m/s", 1.0}},
-      {"ft/s", {"m/s", 0.3048}},  // ft = 0.3048 m exactly
-      {"kn", {"m/s", 1852.0 / 3600.0}},
-      {"km/h", {"m/s", 1.0 / 3.6}},
-      {"rad", {"rad", 1.0}},
-      {"deg", {"rad", std::numbers::pi / 180.0}},
-      {"rad/s", {"rad/s", 1.0}},
-      {"deg/s", {"rad/s", std::numbers::pi / 180.0}},
-      {"rpm", {"rad/s", 2.0 * std::numbers::pi / 60.0}},
-      {"m", {"m", 1.0}},
-      {"ft", {"m", 0.3048}},
-  };
-  return units;
-}
-
-// A value in `si_unit`: a bare number (already SI) or {value: V, unit: U}.
+// A value in `si_unit`: a bare number (already SI) or {value: V, unit: U} with U a unit of the
+// table of core/units.h that converts to `si_unit`.
 double ReadQuantity(const ConfigNode& node, const std::string& si_unit) {
   if (node.IsScalar()) return node.As<double>();
   if (!node.IsMap())
     throw node.Error("", "expected a number (SI, " + si_unit + ") or {value: V, unit: U}");
   const double value = node.Get<double>("value");
   const std::string unit = node.Get<std::string>("unit");
-  const auto found = Units().find(unit);
-  if (found == Units().end() || si_unit != found->second.si_unit) {
-    std::string expected;
-    for (const auto& [name, factor] : Units()) {
-      if (si_unit == factor.si_unit) expected += (expected.empty() ? "" : ", ") + name;
-    }
+  const Unit* found = FindUnit(unit);
+  if (found == nullptr || found->si_unit != si_unit) {
+    std::string expected = UnitNames(si_unit);
     if (expected.empty()) expected = si_unit + " (SI, bare number)";
     throw node.Error("unit", "unit '" + unit + "' is not a unit of " + si_unit +
                                  "; expected one of: " + expected);
   }
-  return value * found->second.factor;
+  return value * found->to_si;
 }
 
 double ReadQuantity(const ConfigNode& parent, const std::string& key, const std::string& si_unit,
