@@ -7,15 +7,21 @@
 
 namespace heliadapt {
 
-namespace {
-
-// <prefix>/share/heliadapt for a program installed as <prefix>/bin/NAME (empty when the running
-// program is not in a bin/ folder with a share/heliadapt beside it, e.g. in the build tree).
-std::filesystem::path InstalledBesideExecutable() {
+std::filesystem::path InstalledPrefix() {
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
   if (error || exe.parent_path().filename() != "bin") return {};
-  const std::filesystem::path share = exe.parent_path().parent_path() / "share" / "heliadapt";
+  return exe.parent_path().parent_path();
+}
+
+namespace {
+
+// <prefix>/share/heliadapt beside an installed program (empty when there is none).
+std::filesystem::path InstalledBesideExecutable() {
+  const std::filesystem::path prefix = InstalledPrefix();
+  if (prefix.empty()) return {};
+  std::error_code error;
+  const std::filesystem::path share = prefix / "share" / "heliadapt";
   return std::filesystem::is_directory(share, error) ? share : std::filesystem::path();
 }
 

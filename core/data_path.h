@@ -7,6 +7,10 @@
 
 namespace heliadapt {
 
+/// <prefix> when the running program is <prefix>/bin/NAME (read from /proc/self/exe), else an
+/// empty path (e.g. a program in the build tree).
+std::filesystem::path InstalledPrefix();
+
 /// Folders searched for shipped data, in order: $HELIADAPT_DATA_DIR, <prefix>/share/heliadapt
 /// of the prefix the running program is installed in (<prefix>/bin), the source tree the
 /// program was built from, the configured install prefix's share/heliadapt.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data_path.h"
 #include "core/error.h"
 #include "design/matio_plugin.h"
 
@@ -29,10 +30,8 @@ std::string Names(const SignalLayout& layout) {
 std::vector<std::filesystem::path> PluginCandidates() {
   std::vector<std::filesystem::path> candidates;
   if (const char* given = std::getenv("HELIADAPT_MATIO_PLUGIN")) candidates.emplace_back(given);
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error && exe.parent_path().filename() == "bin") {
-    candidates.push_back(exe.parent_path().parent_path() / HELIADAPT_MATIO_PLUGIN_RELATIVE);
+  if (const std::filesystem::path prefix = InstalledPrefix(); !prefix.empty()) {
+    candidates.push_back(prefix / HELIADAPT_MATIO_PLUGIN_RELATIVE);
   }
   candidates.emplace_back(HELIADAPT_MATIO_PLUGIN_BUILD);
   candidates.emplace_back(HELIADAPT_MATIO_PLUGIN_INSTALL);
